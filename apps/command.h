@@ -1,0 +1,50 @@
+// The `kickbench` command line: how a command module plugs into the main program.
+//
+// Each module (robot_command.cc, stats_command.cc, ...) defines one Register...Command
+// function that adds its CLI11 subcommand(s) to `app` and registers, for each, the function
+// that runs it. Runners return the process exit status:
+//   0 success, 1 a check or gate failed, 2 usage or input error.
+// Input errors are thrown as std::invalid_argument with a one-line message that names the
+// file, key or value, what was expected and what arrived; main() prints it and exits with 2.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace kickbench::apps {
+
+using CommandRunner = std::function<int()>;
+
+class CommandRegistry {
+ public:
+  // Runs `run` when `subcommand` (a CLI11 subcommand of any depth) was given.
+  void Add(CLI::App* subcommand, CommandRunner run) { entries_.push_back({subcommand, run}); }
+
+  // The runner of the deepest parsed subcommand, or nullptr if none was parsed.
+  const CommandRunner* Find() const {
+    const CommandRunner* found = nullptr;
+    for (const auto& e : entries_) {
+      if (e.subcommand->parsed()) found = &e.run;  // later (deeper) entries win
+    }
+    return found;
+  }
+
+ private:
+  struct Entry {
+    CLI::App* subcommand;
+    CommandRunner run;
+  };
+  std::vector<Entry> entries_;
+};
+
+// One function per module; each is defined in its own .cc file.
+void RegisterRobotCommand(CLI::App& app, CommandRegistry& registry);
+void RegisterSimCommand(CLI::App& app, CommandRegistry& registry);
+void RegisterStatsCommand(CLI::App& app, CommandRegistry& registry);
+void RegisterDmpCommand(CLI::App& app, CommandRegistry& registry);
+void RegisterMotorCommand(CLI::App& app, CommandRegistry& registry);
+
+}  // namespace kickbench::apps

@@ -1,0 +1,3 @@
+# harness/: the simulated world (Bullet, double precision), actuators, sensors, trial and
+# batch runners. Depends on robot_model, kickstack, Bullet and TBB.
+kickbench_library(kb_harness PUBLIC kb_robot_model kb_kickstack PkgConfig::BULLET TBB::tbb)

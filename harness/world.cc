@@ -1,0 +1,473 @@
+#include "harness/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Eigenvalues>
+#include <btBulletDynamicsCommon.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include "robot_model/kinematics.h"
+
+namespace kickbench::harness {
+namespace {
+
+// Collision groups: robot links touch the floor and the ball, never each other.
+constexpr int kFloorGroup = 1 << 0;
+constexpr int kRobotGroup = 1 << 1;
+constexpr int kBallGroup = 1 << 2;
+constexpr double kShapeMargin = 0.001;  // m; Bullet's 0.04 default exceeds the sole's half height
+
+btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d ToEigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+
+btMatrix3x3 ToBtMatrix(const Eigen::Matrix3d& R) {
+  return btMatrix3x3(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
+                     R(2, 2));
+}
+Eigen::Matrix3d ToEigen(const btMatrix3x3& m) {
+  Eigen::Matrix3d R;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R(r, c) = m[r][c];
+  return R;
+}
+btTransform ToBt(const Eigen::Isometry3d& X) { return btTransform(ToBtMatrix(X.linear()), ToBt(Eigen::Vector3d(X.translation()))); }
+Eigen::Isometry3d ToEigen(const btTransform& t) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = ToEigen(t.getBasis());
+  X.translation() = ToEigen(t.getOrigin());
+  return X;
+}
+btQuaternion ToBtQuat(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return btQuaternion(q.x(), q.y(), q.z(), q.w());
+}
+
+// The Bullet body frame of a link: origin at the centre of mass, axes along the principal
+// axes of inertia (Bullet wants a diagonal inertia). X_LB is that frame in the link frame.
+struct InertialFrame {
+  Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d principal = Eigen::Vector3d::Zero();
+};
+
+InertialFrame PrincipalFrame(const Eigen::Vector3d& p_LCom, const Eigen::Matrix3d& I_Com) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I_Com);
+  Eigen::Matrix3d R = eig.eigenvectors();
+  if (R.determinant() < 0) R.col(2) *= -1.0;
+  InertialFrame f;
+  f.X_LB.linear() = R;
+  f.X_LB.translation() = p_LCom;
+  f.principal = eig.eigenvalues();
+  return f;
+}
+
+}  // namespace
+
+struct SimWorld::Bullet {
+  std::unique_ptr<btDefaultCollisionConfiguration> collision_config;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<btDbvtBroadphase> broadphase;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::unique_ptr<btRigidBody> floor;
+  std::unique_ptr<btMultiBody> robot;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> robot_colliders;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // per joint
+  std::vector<InertialFrame> frames;  // per link (link 0 = torso = Bullet base)
+  std::unique_ptr<btMultiBody> ball;
+  std::unique_ptr<btMultiBodyLinkCollider> ball_collider;
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_v;
+
+  ~Bullet() {
+    if (!world) return;
+    if (ball) world->removeMultiBody(ball.get());
+    if (ball_collider) world->removeCollisionObject(ball_collider.get());
+    for (auto& m : motors) world->removeMultiBodyConstraint(m.get());
+    if (robot) world->removeMultiBody(robot.get());
+    for (auto& c : robot_colliders) world->removeCollisionObject(c.get());
+    if (floor) world->removeRigidBody(floor.get());
+  }
+};
+
+SimWorld::SimWorld(const robot_model::RobotModel& model, const WorldConfig& config, uint64_t seed,
+                   const std::vector<JointVariation>& variation)
+    : model_(model),
+      config_(config),
+      servo_(MakeServoParams(model, variation)),
+      delay_line_(
+          [&] {
+            std::vector<int> d(model.num_joints(), model.actuation().delay_cycles);
+            for (size_t j = 0; j < variation.size(); ++j) {
+              if (variation[j].delay_cycles > 0) d[j] = variation[j].delay_cycles;
+            }
+            return d;
+          }(),
+          model.ZeroConfiguration()),
+      targets_(model.ZeroConfiguration()),
+      bt_(std::make_unique<Bullet>()),
+      encoder_rng_(DeriveSeed(seed, "encoder")),
+      imu_rng_(DeriveSeed(seed, "imu")) {
+  const double ratio = model.actuation().control_period / config.physics_step;
+  steps_per_cycle_ = static_cast<int>(std::lround(ratio));
+  if (steps_per_cycle_ < 1 || std::abs(ratio - steps_per_cycle_) > 1e-9) {
+    throw std::invalid_argument("world: the control period must be a whole number of physics steps");
+  }
+  armature_scale_.assign(model.num_joints(), 1.0);
+  for (size_t j = 0; j < variation.size(); ++j) armature_scale_[j] = variation[j].armature_scale;
+  extremes_.max_abs_torque = Eigen::VectorXd::Zero(model.num_joints());
+  extremes_.max_abs_velocity = Eigen::VectorXd::Zero(model.num_joints());
+
+  Bullet& b = *bt_;
+  b.collision_config = std::make_unique<btDefaultCollisionConfiguration>();
+  b.dispatcher = std::make_unique<btCollisionDispatcher>(b.collision_config.get());
+  b.broadphase = std::make_unique<btDbvtBroadphase>();
+  b.solver = std::make_unique<btMultiBodyConstraintSolver>();
+  b.world = std::make_unique<btMultiBodyDynamicsWorld>(b.dispatcher.get(), b.broadphase.get(),
+                                                       b.solver.get(), b.collision_config.get());
+  b.world->setGravity(btVector3(0, 0, -config.gravity));
+  b.world->getSolverInfo().m_numIterations = config.solver_iterations;
+  b.world->getDispatchInfo().m_deterministicOverlappingPairs = true;
+
+  // The field: a static plane z = 0.
+  b.shapes.push_back(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0));
+  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, b.shapes.back().get());
+  b.floor = std::make_unique<btRigidBody>(info);
+  b.floor->setFriction(config.floor_friction);
+  b.floor->setRollingFriction(0.0);
+  b.floor->setRestitution(1.0);  // restitution combines by product: the ball's own value counts
+  b.world->addRigidBody(b.floor.get(), kFloorGroup, kRobotGroup | kBallGroup);
+
+  BuildRobot();
+  if (config.with_ball) BuildBall();
+}
+
+SimWorld::~SimWorld() = default;
+
+void SimWorld::BuildRobot() {
+  Bullet& b = *bt_;
+  const int n = model_.num_joints();
+  b.frames.resize(model_.num_links());
+  for (int i = 0; i < model_.num_links(); ++i) {
+    const robot_model::Link& link = model_.links()[i];
+    Eigen::Matrix3d I = link.I_Com;
+    if (link.parent_joint >= 0) {
+      // Reflected rotor inertia about the joint axis (Bullet has no armature term).
+      const robot_model::Joint& joint = model_.joints()[link.parent_joint];
+      I += joint.actuator.armature * armature_scale_[link.parent_joint] * joint.axis *
+           joint.axis.transpose();
+    }
+    b.frames[i] = PrincipalFrame(link.p_LCom, I);
+  }
+  const robot_model::Link& torso = model_.links()[0];
+  b.robot = std::make_unique<btMultiBody>(n, torso.mass, ToBt(b.frames[0].principal),
+                                          config_.fixed_base, /*canSleep=*/false);
+  for (int j = 0; j < n; ++j) {
+    const robot_model::Joint& joint = model_.joints()[j];
+    const InertialFrame& fp = b.frames[joint.parent_link];
+    const InertialFrame& fc = b.frames[joint.child_link];
+    const Eigen::Matrix3d R_BpBc =
+        fp.X_LB.linear().transpose() * joint.X_PJ.linear() * fc.X_LB.linear();
+    const Eigen::Vector3d parent_com_to_pivot =
+        fp.X_LB.linear().transpose() * (joint.X_PJ.translation() - fp.X_LB.translation());
+    const Eigen::Vector3d pivot_to_com = fc.X_LB.linear().transpose() * fc.X_LB.translation();
+    const Eigen::Vector3d axis = fc.X_LB.linear().transpose() * joint.axis;
+    // Bullet's link index = our joint index; its parent = the parent link's joint (-1: base).
+    const int parent = model_.links()[joint.parent_link].parent_joint;
+    b.robot->setupRevolute(j, model_.links()[joint.child_link].mass, ToBt(fc.principal), parent,
+                           ToBtQuat(R_BpBc.transpose()), ToBt(axis), ToBt(parent_com_to_pivot),
+                           ToBt(pivot_to_com), /*disableParentCollision=*/true);
+  }
+  b.robot->finalizeMultiDof();
+  b.robot->setLinearDamping(0.0);
+  b.robot->setAngularDamping(0.0);
+  b.robot->setMaxCoordinateVelocity(1000.0);
+  b.robot->setHasSelfCollision(false);
+  b.world->addMultiBody(b.robot.get());
+  for (int j = 0; j < n; ++j) {
+    b.motors.push_back(std::make_unique<btMultiBodyJointMotor>(
+        b.robot.get(), j, 0.0, servo_[j].torque_limit * config_.physics_step));
+    b.motors.back()->setPositionTarget(0.0, 0.0);  // speed servo only: no position term
+    b.motors.back()->finalizeMultiDof();  // allocates the applied-impulse storage
+    b.world->addMultiBodyConstraint(b.motors.back().get());
+  }
+
+  // Colliders: one compound per link, shapes placed in the link's Bullet (inertial) frame.
+  const robot_model::ContactParams& contact = model_.contact();
+  for (int i = 0; i < model_.num_links(); ++i) {
+    const robot_model::Link& link = model_.links()[i];
+    // Every link gets a collider: Bullet assigns a joint motor to the simulation island of its
+    // links' colliders and silently skips motors between two links without one. Links
+    // without collision shapes get a tiny sphere that collides with nothing.
+    const bool touches = !link.collisions.empty();
+    auto compound = std::make_unique<btCompoundShape>();
+    if (!touches) {
+      auto dot = std::make_unique<btSphereShape>(0.001);
+      compound->addChildShape(btTransform::getIdentity(), dot.get());
+      b.shapes.push_back(std::move(dot));
+    }
+    for (const robot_model::CollisionShape& s : link.collisions) {
+      std::unique_ptr<btCollisionShape> shape;
+      switch (s.type) {
+        case robot_model::CollisionShape::Type::kBox:
+          shape = std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(s.box_size / 2)));
+          break;
+        case robot_model::CollisionShape::Type::kSphere:
+          shape = std::make_unique<btSphereShape>(s.radius);
+          break;
+        case robot_model::CollisionShape::Type::kCylinder:
+          shape = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, s.length / 2));
+          break;
+      }
+      if (s.type != robot_model::CollisionShape::Type::kSphere) shape->setMargin(kShapeMargin);
+      compound->addChildShape(ToBt(b.frames[i].X_LB.inverse() * s.X_LS), shape.get());
+      b.shapes.push_back(std::move(shape));
+    }
+    const int bullet_link = i == 0 ? -1 : link.parent_joint;
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(b.robot.get(), bullet_link);
+    collider->setCollisionShape(compound.get());
+    const bool is_foot = link.name.size() >= 4 && link.name.compare(link.name.size() - 4, 4, "Foot") == 0;
+    collider->setFriction(is_foot ? contact.foot_friction : contact.link_friction);
+    collider->setRestitution(contact.restitution);
+    collider->setRollingFriction(0.0);
+    b.shapes.push_back(std::move(compound));
+    b.world->addCollisionObject(collider.get(), touches ? kRobotGroup : 0,
+                                touches ? kFloorGroup | kBallGroup : 0);
+    if (bullet_link < 0) {
+      b.robot->setBaseCollider(collider.get());
+    } else {
+      b.robot->getLink(bullet_link).m_collider = collider.get();
+    }
+    b.robot_colliders.push_back(std::move(collider));
+  }
+  PlaceRobot(Eigen::Isometry3d::Identity(), model_.ZeroConfiguration());
+}
+
+void SimWorld::BuildBall() {
+  Bullet& b = *bt_;
+  const BallParams& p = config_.ball;
+  const double I = p.inertia_factor * p.mass * p.radius * p.radius;
+  b.ball = std::make_unique<btMultiBody>(0, p.mass, btVector3(I, I, I), false, false);
+  b.ball->finalizeMultiDof();
+  b.ball->setLinearDamping(0.0);
+  b.ball->setAngularDamping(0.0);
+  b.ball->setMaxCoordinateVelocity(1e4);  // the default 100 rad/s caps rolling at 3.25 m/s
+  b.world->addMultiBody(b.ball.get());
+  b.shapes.push_back(std::make_unique<btSphereShape>(p.radius));
+  b.ball_collider = std::make_unique<btMultiBodyLinkCollider>(b.ball.get(), -1);
+  b.ball_collider->setCollisionShape(b.shapes.back().get());
+  b.ball_collider->setFriction(p.friction);
+  b.ball_collider->setRestitution(p.restitution);
+  // Rolling resistance torque mu_r N gives a = mu_r g / (r (1 + k)) (docs/harness.md); the
+  // combined coefficient is rf_ball * friction_floor + rf_floor * friction_ball, rf_floor = 0.
+  b.ball_collider->setRollingFriction(p.rolling_deceleration * p.radius * (1 + p.inertia_factor) /
+                                      (config_.gravity * config_.floor_friction));
+  b.world->addCollisionObject(b.ball_collider.get(), kBallGroup, kFloorGroup | kRobotGroup);
+  b.ball->setBaseCollider(b.ball_collider.get());
+  PlaceBall(Eigen::Vector3d(10.0, 10.0, p.radius));
+}
+
+void SimWorld::PlaceRobot(const Eigen::Isometry3d& X_WT, const Eigen::VectorXd& q_in) {
+  Bullet& b = *bt_;
+  const Eigen::VectorXd q = model_.EnforceCoupling(q_in);
+  b.robot->setBaseWorldTransform(ToBt(X_WT * b.frames[0].X_LB));
+  b.robot->setBaseVel(btVector3(0, 0, 0));
+  b.robot->setBaseOmega(btVector3(0, 0, 0));
+  for (int j = 0; j < model_.num_joints(); ++j) {
+    b.robot->setJointPos(j, q[j]);
+    b.robot->setJointVel(j, 0.0);
+  }
+  b.robot->clearForcesAndTorques();
+  b.robot->updateCollisionObjectWorldTransforms(b.scratch_q, b.scratch_v);
+  delay_line_.Fill(q);
+  targets_ = q;
+  has_last_imu_velocity_ = false;
+}
+
+void SimWorld::PlaceRobotStanding(const Eigen::VectorXd& q_in, double yaw,
+                                  const Eigen::Vector2d& p_W_xy) {
+  const Eigen::VectorXd q = model_.EnforceCoupling(q_in);
+  const auto X_TL = robot_model::ComputeLinkPoses(model_, q);
+  // Lowest point of the feet's collision boxes, in the torso frame.
+  double lowest = 0.0;
+  for (int i = 0; i < model_.num_links(); ++i) {
+    for (const robot_model::CollisionShape& s : model_.links()[i].collisions) {
+      if (s.type != robot_model::CollisionShape::Type::kBox) continue;
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner((c & 1 ? 0.5 : -0.5) * s.box_size.x(),
+                                     (c & 2 ? 0.5 : -0.5) * s.box_size.y(),
+                                     (c & 4 ? 0.5 : -0.5) * s.box_size.z());
+        lowest = std::min(lowest, (X_TL[i] * s.X_LS * corner).z());
+      }
+    }
+  }
+  Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
+  X_WT.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X_WT.translation() = Eigen::Vector3d(p_W_xy.x(), p_W_xy.y(), -lowest);
+  PlaceRobot(X_WT, q);
+}
+
+void SimWorld::PlaceBall(const Eigen::Vector3d& p_WBall, const Eigen::Vector3d& v_WBall,
+                         const Eigen::Vector3d& w_WBall) {
+  Bullet& b = *bt_;
+  if (!b.ball) throw std::logic_error("world: PlaceBall on a world without a ball");
+  btTransform t;
+  t.setIdentity();
+  t.setOrigin(ToBt(p_WBall));
+  b.ball->setBaseWorldTransform(t);
+  b.ball->setBaseVel(ToBt(v_WBall));
+  b.ball->setBaseOmega(ToBt(w_WBall));
+  b.ball->clearForcesAndTorques();
+  b.ball->updateCollisionObjectWorldTransforms(b.scratch_q, b.scratch_v);
+}
+
+RobotState SimWorld::robot_state() const {
+  const Bullet& b = *bt_;
+  RobotState s;
+  const Eigen::Isometry3d X_WB = ToEigen(b.robot->getBaseWorldTransform());
+  s.X_WT = X_WB * b.frames[0].X_LB.inverse();
+  s.w_WT = ToEigen(b.robot->getBaseOmega());
+  s.v_WT = ToEigen(b.robot->getBaseVel()) + s.w_WT.cross(s.X_WT.translation() - X_WB.translation());
+  s.q.resize(model_.num_joints());
+  s.qdot.resize(model_.num_joints());
+  for (int j = 0; j < model_.num_joints(); ++j) {
+    s.q[j] = b.robot->getJointPos(j);
+    s.qdot[j] = b.robot->getJointVel(j);
+  }
+  return s;
+}
+
+BallState SimWorld::ball_state() const {
+  const Bullet& b = *bt_;
+  BallState s;
+  if (!b.ball) return s;
+  s.p_WBall = ToEigen(b.ball->getBasePos());
+  s.v_WBall = ToEigen(b.ball->getBaseVel());
+  s.w_WBall = ToEigen(b.ball->getBaseOmega());
+  return s;
+}
+
+Eigen::Vector3d SimWorld::ImuPointVelocity() const {
+  const Bullet& b = *bt_;
+  const Eigen::Isometry3d X_WB = ToEigen(b.robot->getBaseWorldTransform());
+  const Eigen::Isometry3d X_WT = X_WB * b.frames[0].X_LB.inverse();
+  const Eigen::Vector3d p_WImu = X_WT * model_.imu().p_TImu;
+  return ToEigen(b.robot->getBaseVel()) +
+         ToEigen(b.robot->getBaseOmega()).cross(p_WImu - X_WB.translation());
+}
+
+Eigen::Vector2d RollPitch(const Eigen::Matrix3d& R) {
+  return Eigen::Vector2d(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)));
+}
+
+SensorReading SimWorld::ReadSensors() {
+  const Bullet& b = *bt_;
+  SensorReading r;
+  r.time = time();
+  const double res = model_.encoder().resolution();
+  const bool noise = config_.sensor_noise;
+  r.joint_angles.resize(model_.num_joints());
+  for (int j = 0; j < model_.num_joints(); ++j) {
+    double q = b.robot->getJointPos(j);
+    if (noise) q += encoder_rng_.Gaussian(0.0, model_.encoder().noise_sd);
+    r.joint_angles[j] = std::round(q / res) * res;
+  }
+  const RobotState s = robot_state();
+  const Eigen::Matrix3d& R_WT = s.X_WT.linear();
+  const Eigen::Vector2d rp = RollPitch(R_WT);
+  const robot_model::ImuParams& imu = model_.imu();
+  r.torso_roll = rp.x();
+  r.torso_pitch = rp.y();
+  r.gyro = R_WT.transpose() * s.w_WT;
+  // Accelerometer: the IMU point's mean acceleration over the last control period (its
+  // velocity differenced at the samples), minus gravity, in the torso frame.
+  const Eigen::Vector3d v = ImuPointVelocity();
+  Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
+  if (has_last_imu_velocity_) a_W = (v - last_imu_velocity_) / model_.actuation().control_period;
+  last_imu_velocity_ = v;
+  has_last_imu_velocity_ = true;
+  r.accel = R_WT.transpose() * (a_W + Eigen::Vector3d(0, 0, config_.gravity));
+  if (noise) {
+    r.torso_roll += imu_rng_.Gaussian(0.0, imu.angle_noise_sd);
+    r.torso_pitch += imu_rng_.Gaussian(0.0, imu.angle_noise_sd);
+    for (int i = 0; i < 3; ++i) r.gyro[i] += imu_rng_.Gaussian(0.0, imu.gyro_noise_sd);
+    for (int i = 0; i < 3; ++i) r.accel[i] += imu_rng_.Gaussian(0.0, imu.accel_noise_sd);
+  }
+  return r;
+}
+
+void SimWorld::UpdateServos() {
+  btMultiBody& robot = *bt_->robot;
+  const double dt = config_.physics_step;
+  for (int j = 0; j < model_.num_joints(); ++j) {
+    const ServoParams& p = servo_[j];
+    const double w = ServoSpeedCommand(p, targets_[j], robot.getJointPos(j));
+    const double v = robot.getJointVel(j);
+    // The speed after this step, by the exact solution of the first-order lag; the
+    // constraint (gain 1) reaches it with at most the torque limit.
+    bt_->motors[j]->setVelocityTarget(v + (w - v) * (1.0 - std::exp(-dt / p.velocity_time_constant)), 1.0);
+  }
+}
+
+void SimWorld::StepPhysics() {
+  UpdateServos();
+  bt_->robot->clearForcesAndTorques();
+  if (bt_->ball) bt_->ball->clearForcesAndTorques();
+  bt_->world->stepSimulation(config_.physics_step, 0, config_.physics_step);
+  ++step_count_;
+  for (int j = 0; j < model_.num_joints(); ++j) {
+    const double tau = bt_->motors[j]->getAppliedImpulse(0) / config_.physics_step;
+    extremes_.max_abs_torque[j] = std::max(extremes_.max_abs_torque[j], std::abs(tau));
+    extremes_.max_abs_velocity[j] =
+        std::max(extremes_.max_abs_velocity[j], std::abs(bt_->robot->getJointVel(j)));
+  }
+}
+
+void SimWorld::StepControlCycle(const Eigen::VectorXd& command) {
+  if (command.size() != model_.num_joints()) {
+    throw std::invalid_argument("world: command has the wrong number of joints");
+  }
+  targets_ = delay_line_.Push(model_.EnforceCoupling(command));
+  extremes_.max_abs_torque.setZero();
+  extremes_.max_abs_velocity.setZero();
+  for (int i = 0; i < steps_per_cycle_; ++i) StepPhysics();
+}
+
+std::vector<Eigen::Isometry3d> SimWorld::LinkPosesFromBullet() const {
+  Bullet& b = *bt_;
+  b.robot->forwardKinematics(b.scratch_q, b.scratch_v);
+  std::vector<Eigen::Isometry3d> X(model_.num_links());
+  X[0] = ToEigen(b.robot->getBaseWorldTransform()) * b.frames[0].X_LB.inverse();
+  for (int j = 0; j < model_.num_joints(); ++j) {
+    const int link = model_.joints()[j].child_link;
+    X[link] = ToEigen(b.robot->getLink(j).m_cachedWorldTransform) * b.frames[link].X_LB.inverse();
+  }
+  return X;
+}
+
+Eigen::Vector3d SimWorld::CenterOfMassFromBullet() const {
+  Bullet& b = *bt_;
+  b.robot->forwardKinematics(b.scratch_q, b.scratch_v);
+  Eigen::Vector3d sum = model_.links()[0].mass * ToEigen(b.robot->getBasePos());
+  for (int j = 0; j < model_.num_joints(); ++j) {
+    sum += b.robot->getLinkMass(j) * ToEigen(b.robot->getLink(j).m_cachedWorldTransform.getOrigin());
+  }
+  return sum / model_.total_mass();
+}
+
+double SimWorld::TorsoTilt() const {
+  const Eigen::Vector3d z = robot_state().X_WT.linear().col(2);
+  return std::acos(std::clamp(z.z(), -1.0, 1.0));
+}
+
+bool SimWorld::Fallen() const {
+  return TorsoTilt() > M_PI / 4 || robot_state().X_WT.translation().z() < 0.15;
+}
+
+}  // namespace kickbench::harness

@@ -1,0 +1,149 @@
+// The simulated world: a floating-base NAO (btMultiBody, reduced coordinates) on a field
+// plane with the SPL ball, in Bullet (double precision); the actuator plant and the sensors.
+//
+// One SimWorld per trial and per thread (the Data half of the Model/Data split): it owns
+// every Bullet object it uses and shares only the const RobotModel. Not thread-safe itself;
+// distinct SimWorlds may run in distinct threads and give exactly the serial results.
+//
+// Timeline of one control cycle k (T = control period, 10 ms; dt = physics step, 1 ms):
+//   ReadSensors()          samples the state at t_k = k T (encoders, IMU, with noise)
+//   StepControlCycle(c_k)  pushes c_k into the delay line and runs T/dt physics steps; the
+//                          servos act on the command of cycle k - d + 1 (see actuator.h)
+// Frames: W world (field, z up), T torso. Units: SI.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "harness/actuator.h"
+#include "harness/random.h"
+#include "robot_model/robot_model.h"
+
+namespace kickbench::harness {
+
+struct BallParams {
+  double radius = 0.0325;            // m
+  double mass = 0.055;               // kg
+  double inertia_factor = 0.6;       // k in I = k m r^2 (hollow moulded ball)
+  double rolling_deceleration = 0.3; // m/s^2, constant while rolling (B-Human 2015)
+  double friction = 0.5;             // Coulomb, ball-floor (combined with the floor's 1.0)
+  double restitution = 0.0;
+};
+
+struct WorldConfig {
+  double physics_step = 0.001;  // s
+  double gravity = 9.80665;     // m/s^2
+  double floor_friction = 1.0;
+  int solver_iterations = 10;
+  bool sensor_noise = true;     // false: encoders quantise only, IMU exact
+  bool fixed_base = false;      // true: the torso is held in place (suspended robot)
+  bool with_ball = true;
+  BallParams ball;
+};
+
+struct SensorReading {
+  double time = 0.0;                // s
+  Eigen::VectorXd joint_angles;     // rad (num_joints), 12-bit encoders
+  double torso_roll = 0.0;          // rad, IMU angle estimate
+  double torso_pitch = 0.0;         // rad
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();   // rad/s, torso frame
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();  // m/s^2, specific force in the torso
+                                                    // frame (reads +g up at rest)
+};
+
+// Ground truth of the robot (for outcomes, tests and traces; never seen by a controller).
+struct RobotState {
+  Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();  // torso pose
+  Eigen::Vector3d v_WT = Eigen::Vector3d::Zero();          // torso origin velocity
+  Eigen::Vector3d w_WT = Eigen::Vector3d::Zero();          // torso angular velocity, W
+  Eigen::VectorXd q, qdot;                                 // (num_joints)
+};
+
+struct BallState {
+  Eigen::Vector3d p_WBall = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_WBall = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w_WBall = Eigen::Vector3d::Zero();
+};
+
+// Extremes over the physics steps of the last control cycle, per joint (num_joints).
+struct CycleExtremes {
+  Eigen::VectorXd max_abs_torque;    // N m, applied servo torque
+  Eigen::VectorXd max_abs_velocity;  // rad/s
+};
+
+class SimWorld {
+ public:
+  // seed: the trial seed; every noise source derives its own stream from it.
+  // variation: per-joint actuator variation (num_joints) or empty.
+  SimWorld(const robot_model::RobotModel& model, const WorldConfig& config, uint64_t seed,
+           const std::vector<JointVariation>& variation = {});
+  ~SimWorld();
+  SimWorld(const SimWorld&) = delete;
+  SimWorld& operator=(const SimWorld&) = delete;
+
+  // Puts the robot at rest in configuration q (coupling enforced) with both soles' lowest
+  // point on the floor, the torso yawed by `yaw` about z with its origin above `p_W_xy`;
+  // fills the delay line with q.
+  void PlaceRobotStanding(const Eigen::VectorXd& q, double yaw = 0.0,
+                          const Eigen::Vector2d& p_W_xy = Eigen::Vector2d::Zero());
+  // Puts the robot at rest with an explicit torso pose.
+  void PlaceRobot(const Eigen::Isometry3d& X_WT, const Eigen::VectorXd& q);
+
+  // Puts the ball at p_WBall with the given linear and angular velocity.
+  void PlaceBall(const Eigen::Vector3d& p_WBall, const Eigen::Vector3d& v_WBall = Eigen::Vector3d::Zero(),
+                 const Eigen::Vector3d& w_WBall = Eigen::Vector3d::Zero());
+
+  // Samples the sensors at the current time.
+  SensorReading ReadSensors();
+  // Pushes the command (num_joints, rad; coupling enforced) and advances one control cycle.
+  void StepControlCycle(const Eigen::VectorXd& command);
+  // Advances one physics step with the servos on the current delay-line targets.
+  void StepPhysics();
+
+  double time() const { return static_cast<double>(step_count_) * config_.physics_step; }
+  const robot_model::RobotModel& model() const { return model_; }
+  const WorldConfig& config() const { return config_; }
+  RobotState robot_state() const;
+  BallState ball_state() const;
+  const CycleExtremes& last_cycle_extremes() const { return extremes_; }
+  const Eigen::VectorXd& servo_targets() const { return targets_; }
+  const CommandDelayLine& delay_line() const { return delay_line_; }
+  // Link poses (num_links) and whole-body CoM as Bullet has them (for cross-checks).
+  std::vector<Eigen::Isometry3d> LinkPosesFromBullet() const;
+  Eigen::Vector3d CenterOfMassFromBullet() const;
+  // Torso tilt: angle between the torso's z axis and the world's z axis (rad).
+  double TorsoTilt() const;
+  // True once the torso has tilted beyond 45 deg or dropped below 0.15 m.
+  bool Fallen() const;
+
+ private:
+  struct Bullet;  // the Bullet objects, kept out of this header
+
+  void BuildRobot();
+  void BuildBall();
+  void UpdateServos();
+  Eigen::Vector3d ImuPointVelocity() const;
+
+  const robot_model::RobotModel& model_;
+  WorldConfig config_;
+  std::vector<ServoParams> servo_;
+  std::vector<double> armature_scale_;
+  CommandDelayLine delay_line_;
+  Eigen::VectorXd targets_;
+  CycleExtremes extremes_;
+  std::unique_ptr<Bullet> bt_;
+  Rng encoder_rng_, imu_rng_;
+  int64_t step_count_ = 0;
+  int steps_per_cycle_ = 10;
+  Eigen::Vector3d last_imu_velocity_ = Eigen::Vector3d::Zero();
+  bool has_last_imu_velocity_ = false;
+};
+
+// Roll and pitch (rad) of a rotation, in the z-y-x (yaw-pitch-roll) convention.
+Eigen::Vector2d RollPitch(const Eigen::Matrix3d& R_WT);
+
+}  // namespace kickbench::harness

@@ -1,0 +1,554 @@
+#include "robot_model/robot_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <console_bridge/console.h>
+#include <toml++/toml.h>
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
+namespace kickbench::robot_model {
+namespace {
+
+[[noreturn]] void Fail(const std::string& message) { throw std::invalid_argument(message); }
+
+std::string ReadFile(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) Fail(what + " " + path + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Captures urdfdom's (console_bridge's) error messages instead of printing them, so that a
+// malformed URDF becomes one line naming the problem.
+class CapturingOutputHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+  }
+  std::string first_error;
+};
+
+Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
+                                  pose.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  return X;
+}
+
+// Joint names in the order the URDF lists them (urdfdom keeps them in a name-sorted map).
+std::vector<std::string> JointOrderInFile(const std::string& xml) {
+  std::vector<std::string> names;
+  static const std::regex kJoint(R"re(<joint\s+name\s*=\s*"([^"]+)")re");
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), kJoint); it != std::sregex_iterator();
+       ++it) {
+    names.push_back((*it)[1]);
+  }
+  return names;
+}
+
+// Reads one TOML table of the sidecar, checking types and unknown keys. Messages name the
+// file and the dotted key.
+class TableReader {
+ public:
+  TableReader(const std::string& file, const toml::table& table, std::string path)
+      : file_(file), table_(table), path_(std::move(path)) {}
+
+  double Number(const std::string& key) {
+    const toml::node* node = Get(key);
+    if (auto v = node->value<double>(); v && (node->is_floating_point() || node->is_integer())) {
+      if (!std::isfinite(*v)) Fail(Where(key) + ": expected a finite number, got " + Show(*node));
+      return *v;
+    }
+    Fail(Where(key) + ": expected a number, got " + Show(*node));
+  }
+  double Positive(const std::string& key) {
+    const double v = Number(key);
+    if (!(v > 0)) Fail(Where(key) + ": expected a number > 0, got " + Show(*Get(key)));
+    return v;
+  }
+  double NonNegative(const std::string& key) {
+    const double v = Number(key);
+    if (!(v >= 0)) Fail(Where(key) + ": expected a number >= 0, got " + Show(*Get(key)));
+    return v;
+  }
+  int Integer(const std::string& key, int min_value) {
+    const toml::node* node = Get(key);
+    if (!node->is_integer()) Fail(Where(key) + ": expected an integer, got " + Show(*node));
+    const int64_t v = node->value<int64_t>().value();
+    if (v < min_value || v > 1000000) {
+      Fail(Where(key) + ": expected an integer >= " + std::to_string(min_value) + ", got " +
+           Show(*node));
+    }
+    return static_cast<int>(v);
+  }
+  std::string String(const std::string& key) {
+    const toml::node* node = Get(key);
+    if (!node->is_string()) Fail(Where(key) + ": expected a string, got " + Show(*node));
+    return node->value<std::string>().value();
+  }
+  Eigen::Vector3d Vector3(const std::string& key) {
+    const toml::node* node = Get(key);
+    const toml::array* arr = node->as_array();
+    if (arr == nullptr || arr->size() != 3) {
+      Fail(Where(key) + ": expected an array of 3 numbers, got " + Show(*node));
+    }
+    Eigen::Vector3d v;
+    for (int i = 0; i < 3; ++i) {
+      auto x = (*arr)[i].value<double>();
+      if (!x) Fail(Where(key) + ": expected an array of 3 numbers, got " + Show(*node));
+      v[i] = *x;
+    }
+    return v;
+  }
+  TableReader Table(const std::string& key) {
+    const toml::node* node = Get(key);
+    if (!node->is_table()) Fail(Where(key) + ": expected a table, got " + Show(*node));
+    return TableReader(file_, *node->as_table(), Dotted(key));
+  }
+  // Keys of this table that were not read, other than `allowed`, are errors.
+  void RejectUnknown(const std::set<std::string>& allowed = {}) const {
+    for (const auto& [k, v] : table_) {
+      const std::string key(k.str());
+      if (!used_.count(key) && !allowed.count(key)) {
+        Fail("sidecar " + file_ + ": unknown key '" + Dotted(key) + "'");
+      }
+    }
+  }
+  const toml::table& table() const { return table_; }
+  std::string Where(const std::string& key) const {
+    return "sidecar " + file_ + ": key '" + Dotted(key) + "'";
+  }
+
+ private:
+  const toml::node* Get(const std::string& key) {
+    const toml::node* node = table_.get(key);
+    if (node == nullptr) Fail("sidecar " + file_ + ": missing key '" + Dotted(key) + "'");
+    used_.insert(key);
+    return node;
+  }
+  std::string Dotted(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
+  static std::string Show(const toml::node& node) {
+    std::ostringstream out;
+    if (node.is_table()) return "a table";
+    if (node.is_array()) {
+      out << "an array " << *node.as_array();
+      return out.str();
+    }
+    out << node.type() << " ";
+    node.visit([&out](auto&& v) { out << v; });
+    return out.str();
+  }
+
+  std::string file_;
+  const toml::table& table_;
+  std::string path_;
+  std::set<std::string> used_;
+};
+
+ActuatorParams ReadActuatorType(TableReader t, const std::string& type) {
+  ActuatorParams a;
+  a.type = type;
+  a.gear_ratio = t.Positive("gear_ratio");
+  a.torque_limit = t.Positive("torque_limit_Nm");
+  a.velocity_limit = t.Positive("velocity_limit_rad_s");
+  a.armature = t.NonNegative("armature_kg_m2");
+  a.position_gain = t.Positive("position_gain_per_s");
+  a.velocity_time_constant = t.Positive("velocity_time_constant_s");
+  t.RejectUnknown();
+  return a;
+}
+
+}  // namespace
+
+double EncoderParams::resolution() const { return 2.0 * M_PI / std::ldexp(1.0, bits); }
+
+RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Joint> joints,
+                       std::vector<Frame> frames)
+    : name_(std::move(name)),
+      links_(std::move(links)),
+      joints_(std::move(joints)),
+      frames_(std::move(frames)) {
+  auto check = [](bool ok, const std::string& what) {
+    if (!ok) Fail("robot model: " + what);
+  };
+  check(!links_.empty(), "has no links");
+  check(links_[0].parent_joint == -1, "link 0 must be the root");
+  for (int j = 0; j < num_joints(); ++j) {
+    const Joint& joint = joints_[j];
+    check(joint.parent_link >= 0 && joint.parent_link < joint.child_link &&
+              joint.child_link < num_links(),
+          "joint " + joint.name + " breaks the depth-first order");
+    check(links_[joint.child_link].parent_joint == j, "joint " + joint.name + " child mismatch");
+    check(std::abs(joint.axis.norm() - 1.0) < 1e-9, "joint " + joint.name + " axis not unit");
+    check(joint.lower <= joint.upper, "joint " + joint.name + " lower limit above upper");
+    check(joint.mimic_joint < j, "joint " + joint.name + " mimics a later joint");
+  }
+  for (const Link& link : links_) {
+    check(link.mass > 0, "link " + link.name + " has no mass");
+    total_mass_ += link.mass;
+  }
+}
+
+int RobotModel::LinkIndex(const std::string& name) const {
+  for (int i = 0; i < num_links(); ++i) {
+    if (links_[i].name == name) return i;
+  }
+  Fail("robot model " + name_ + ": no link named '" + name + "'");
+}
+
+std::optional<int> RobotModel::FindJoint(const std::string& name) const {
+  for (int i = 0; i < num_joints(); ++i) {
+    if (joints_[i].name == name) return i;
+  }
+  return std::nullopt;
+}
+
+int RobotModel::JointIndex(const std::string& name) const {
+  if (auto j = FindJoint(name)) return *j;
+  Fail("robot model " + name_ + ": no joint named '" + name + "'");
+}
+
+int RobotModel::FrameIndex(const std::string& name) const {
+  for (int i = 0; i < static_cast<int>(frames_.size()); ++i) {
+    if (frames_[i].name == name) return i;
+  }
+  Fail("robot model " + name_ + ": no frame named '" + name + "'");
+}
+
+Eigen::VectorXd RobotModel::EnforceCoupling(const Eigen::VectorXd& q) const {
+  Eigen::VectorXd out = q;
+  for (int j = 0; j < num_joints(); ++j) {
+    const Joint& joint = joints_[j];
+    if (joint.mimic_joint >= 0) {
+      out[j] = joint.mimic_multiplier * out[joint.mimic_joint] + joint.mimic_offset;
+    }
+  }
+  return out;
+}
+
+Eigen::VectorXd RobotModel::ClampToLimits(const Eigen::VectorXd& q) const {
+  Eigen::VectorXd out = q;
+  for (int j = 0; j < num_joints(); ++j) {
+    out[j] = std::clamp(out[j], joints_[j].lower, joints_[j].upper);
+  }
+  return EnforceCoupling(out);
+}
+
+Eigen::VectorXd RobotModel::Pose(const std::string& name) const {
+  if (name == "zero") return ZeroConfiguration();
+  auto it = poses_.find(name);
+  if (it == poses_.end()) {
+    std::string known;
+    for (const auto& [k, v] : poses_) known += (known.empty() ? "" : ", ") + k;
+    Fail("robot model " + name_ + ": no pose named '" + name + "' (known: zero, " + known + ")");
+  }
+  return it->second;
+}
+
+std::vector<std::string> RobotModel::PoseNames() const {
+  std::vector<std::string> names;
+  for (const auto& [k, v] : poses_) names.push_back(k);
+  return names;
+}
+
+void RobotModel::SetSensorParams(const EncoderParams& encoder, const ImuParams& imu) {
+  encoder_ = encoder;
+  imu_ = imu;
+}
+
+void RobotModel::SetActuator(int joint, const ActuatorParams& actuator) {
+  joints_.at(joint).actuator = actuator;
+}
+
+void RobotModel::AddPose(const std::string& name, const Eigen::VectorXd& q) {
+  if (q.size() != num_joints()) Fail("robot model: pose " + name + " has the wrong size");
+  poses_[name] = EnforceCoupling(q);
+}
+
+RobotModel LoadRobotModel(const std::string& urdf_path, const std::string& sidecar_path) {
+  // --- URDF ---
+  const std::string xml = ReadFile(urdf_path, "URDF");
+  CapturingOutputHandler handler;
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
+  console_bridge::restorePreviousOutputHandler();
+  if (!urdf) {
+    std::string why = handler.first_error.empty() ? "not a valid URDF" : handler.first_error;
+    while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+    std::replace(why.begin(), why.end(), '\n', ' ');
+    Fail("URDF " + urdf_path + ": " + why);
+  }
+  const std::vector<std::string> file_order = JointOrderInFile(xml);
+  auto order_of = [&](const std::string& joint_name) {
+    auto it = std::find(file_order.begin(), file_order.end(), joint_name);
+    return static_cast<int>(it - file_order.begin());
+  };
+
+  std::vector<Link> links;
+  std::vector<Joint> joints;
+  std::vector<Frame> frames;
+  std::vector<std::string> mimic_names;
+
+  auto make_link = [&](const urdf::Link& ul) {
+    Link link;
+    link.name = ul.name;
+    if (ul.inertial) {
+      const Eigen::Isometry3d X_LI = ToIsometry(ul.inertial->origin);
+      Eigen::Matrix3d I;
+      I << ul.inertial->ixx, ul.inertial->ixy, ul.inertial->ixz, ul.inertial->ixy,
+          ul.inertial->iyy, ul.inertial->iyz, ul.inertial->ixz, ul.inertial->iyz,
+          ul.inertial->izz;
+      link.mass = ul.inertial->mass;
+      link.p_LCom = X_LI.translation();
+      link.I_Com = X_LI.linear() * I * X_LI.linear().transpose();
+    }
+    for (const auto& c : ul.collision_array) {
+      if (!c || !c->geometry) continue;
+      CollisionShape s;
+      s.X_LS = ToIsometry(c->origin);
+      switch (c->geometry->type) {
+        case urdf::Geometry::BOX: {
+          const auto* box = static_cast<const urdf::Box*>(c->geometry.get());
+          s.type = CollisionShape::Type::kBox;
+          s.box_size = Eigen::Vector3d(box->dim.x, box->dim.y, box->dim.z);
+          break;
+        }
+        case urdf::Geometry::SPHERE:
+          s.type = CollisionShape::Type::kSphere;
+          s.radius = static_cast<const urdf::Sphere*>(c->geometry.get())->radius;
+          break;
+        case urdf::Geometry::CYLINDER: {
+          const auto* cyl = static_cast<const urdf::Cylinder*>(c->geometry.get());
+          s.type = CollisionShape::Type::kCylinder;
+          s.radius = cyl->radius;
+          s.length = cyl->length;
+          break;
+        }
+        default:
+          Fail("URDF " + urdf_path + ": link '" + ul.name +
+               "': collision geometry must be box, sphere or cylinder, got a mesh");
+      }
+      link.collisions.push_back(s);
+    }
+    return link;
+  };
+
+  // Depth-first walk from the root; children in file order.
+  std::function<void(const urdf::Link&, int)> walk = [&](const urdf::Link& ul, int link_index) {
+    std::vector<urdf::JointSharedPtr> children(ul.child_joints.begin(), ul.child_joints.end());
+    std::sort(children.begin(), children.end(),
+              [&](const auto& a, const auto& b) { return order_of(a->name) < order_of(b->name); });
+    for (const auto& uj : children) {
+      urdf::LinkConstSharedPtr child = urdf->getLink(uj->child_link_name);
+      if (uj->type == urdf::Joint::FIXED) {
+        if ((child->inertial && child->inertial->mass > 0) || !child->child_joints.empty()) {
+          Fail("URDF " + urdf_path + ": fixed joint '" + uj->name +
+               "': expected a massless leaf link (a frame), got link '" + child->name +
+               "' with mass or children");
+        }
+        frames.push_back({child->name, link_index, ToIsometry(uj->parent_to_joint_origin_transform)});
+        continue;
+      }
+      if (uj->type != urdf::Joint::REVOLUTE) {
+        Fail("URDF " + urdf_path + ": joint '" + uj->name +
+             "': expected type revolute or fixed, got another type");
+      }
+      if (!uj->limits) Fail("URDF " + urdf_path + ": joint '" + uj->name + "': missing <limit>");
+      Joint joint;
+      joint.name = uj->name;
+      joint.parent_link = link_index;
+      joint.X_PJ = ToIsometry(uj->parent_to_joint_origin_transform);
+      joint.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z);
+      if (joint.axis.norm() < 1e-9) Fail("URDF " + urdf_path + ": joint '" + uj->name + "': zero axis");
+      joint.axis.normalize();
+      joint.lower = uj->limits->lower;
+      joint.upper = uj->limits->upper;
+      joint.actuator.torque_limit = uj->limits->effort;
+      joint.actuator.velocity_limit = uj->limits->velocity;
+      if (uj->mimic) {
+        joint.mimic_multiplier = uj->mimic->multiplier;
+        joint.mimic_offset = uj->mimic->offset;
+      }
+      mimic_names.push_back(uj->mimic ? uj->mimic->joint_name : "");
+      Link link = make_link(*child);
+      if (!(link.mass > 0)) {
+        Fail("URDF " + urdf_path + ": link '" + child->name + "': expected <inertial> with mass > 0");
+      }
+      link.parent_joint = static_cast<int>(joints.size());
+      joint.child_link = static_cast<int>(links.size());
+      links.push_back(link);
+      joints.push_back(joint);
+      walk(*child, joint.child_link);
+    }
+  };
+  urdf::LinkConstSharedPtr root = urdf->getRoot();
+  links.push_back(make_link(*root));
+  if (!(links[0].mass > 0)) Fail("URDF " + urdf_path + ": root link '" + root->name + "' has no mass");
+  walk(*root, 0);
+  for (size_t j = 0; j < joints.size(); ++j) {
+    if (mimic_names[j].empty()) continue;
+    int target = -1;
+    for (size_t k = 0; k < joints.size(); ++k) {
+      if (joints[k].name == mimic_names[j]) target = static_cast<int>(k);
+    }
+    if (target < 0 || target >= static_cast<int>(j)) {
+      Fail("URDF " + urdf_path + ": joint '" + joints[j].name + "': mimics '" + mimic_names[j] +
+           "', expected an earlier revolute joint");
+    }
+    joints[j].mimic_joint = target;
+  }
+  RobotModel model(urdf->getName(), std::move(links), std::move(joints), std::move(frames));
+
+  // --- Sidecar ---
+  toml::table doc;
+  try {
+    doc = toml::parse(ReadFile(sidecar_path, "sidecar"), sidecar_path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << "sidecar " << sidecar_path << ":" << e.source().begin.line << ": " << e.description();
+    Fail(msg.str());
+  }
+  TableReader top(sidecar_path, doc, "");
+  {
+    TableReader robot = top.Table("robot");
+    robot.String("name");
+    robot.String("urdf");
+    robot.RejectUnknown();
+  }
+  std::map<std::string, ActuatorParams> types;
+  {
+    TableReader t = top.Table("actuator_types");
+    for (const auto& [k, v] : t.table()) {
+      const std::string type(k.str());
+      types[type] = ReadActuatorType(t.Table(type), type);
+    }
+  }
+  {
+    TableReader map = top.Table("joint_actuators");
+    for (int j = 0; j < model.num_joints(); ++j) {
+      const Joint& joint = model.joints()[j];
+      const std::string type = map.String(joint.name);
+      auto it = types.find(type);
+      if (it == types.end()) {
+        Fail(map.Where(joint.name) + ": expected one of the actuator_types, got '" + type + "'");
+      }
+      ActuatorParams a = it->second;
+      auto mismatch = [&](double urdf_value, double sidecar_value) {
+        return std::abs(urdf_value - sidecar_value) > 1e-9 * std::max(1.0, std::abs(sidecar_value));
+      };
+      if (mismatch(joint.actuator.torque_limit, a.torque_limit) ||
+          mismatch(joint.actuator.velocity_limit, a.velocity_limit)) {
+        std::ostringstream msg;
+        msg << map.Where(joint.name) << ": actuator type '" << type << "' has torque "
+            << a.torque_limit << " N m and velocity " << a.velocity_limit
+            << " rad/s, but URDF " << urdf_path << " gives effort " << joint.actuator.torque_limit
+            << " and velocity " << joint.actuator.velocity_limit;
+        Fail(msg.str());
+      }
+      model.SetActuator(j, a);
+    }
+    map.RejectUnknown();
+  }
+  {
+    TableReader t = top.Table("actuation");
+    ActuationParams a;
+    a.control_period = t.Positive("control_period_s");
+    a.delay_cycles = t.Integer("delay_cycles", 1);
+    t.RejectUnknown();
+    model.SetActuationParams(a);
+  }
+  {
+    TableReader sensors = top.Table("sensors");
+    TableReader enc = sensors.Table("encoder");
+    EncoderParams encoder;
+    encoder.bits = enc.Integer("bits", 1);
+    encoder.noise_sd = enc.NonNegative("noise_sd_deg") * M_PI / 180.0;
+    enc.RejectUnknown();
+    TableReader imu_t = sensors.Table("imu");
+    ImuParams imu;
+    imu.p_TImu = imu_t.Vector3("position_in_torso_m");
+    imu.angle_noise_sd = imu_t.NonNegative("angle_noise_sd_deg") * M_PI / 180.0;
+    imu.gyro_noise_sd = imu_t.NonNegative("gyro_noise_sd_rad_s");
+    imu.accel_noise_sd = imu_t.NonNegative("accel_noise_sd_m_s2");
+    imu_t.RejectUnknown();
+    sensors.RejectUnknown();
+    model.SetSensorParams(encoder, imu);
+  }
+  {
+    TableReader t = top.Table("contact");
+    ContactParams c;
+    c.foot_friction = t.NonNegative("foot_friction");
+    c.link_friction = t.NonNegative("link_friction");
+    c.restitution = t.NonNegative("restitution");
+    t.RejectUnknown();
+    model.SetContactParams(c);
+  }
+  {
+    TableReader poses = top.Table("poses");
+    for (const auto& [k, v] : poses.table()) {
+      const std::string pose_name(k.str());
+      TableReader p = poses.Table(pose_name);
+      Eigen::VectorXd q = model.ZeroConfiguration();
+      for (const auto& [jk, jv] : p.table()) {
+        const std::string joint_name(jk.str());
+        auto j = model.FindJoint(joint_name);
+        if (!j) Fail(p.Where(joint_name) + ": expected a joint name of the URDF");
+        q[*j] = p.Number(joint_name) * M_PI / 180.0;
+        const Joint& joint = model.joints()[*j];
+        if (q[*j] < joint.lower - 1e-12 || q[*j] > joint.upper + 1e-12) {
+          std::ostringstream msg;
+          msg << p.Where(joint_name) << ": expected an angle within [" << joint.lower * 180 / M_PI
+              << ", " << joint.upper * 180 / M_PI << "] deg, got " << q[*j] * 180 / M_PI;
+          Fail(msg.str());
+        }
+      }
+      model.AddPose(pose_name, q);
+    }
+  }
+  // The PT2 motor-model tables are read by robot_model/pt2_motor_model.h.
+  top.RejectUnknown({"pt2"});
+  return model;
+}
+
+RobotModel LoadRobotModel(const std::string& sidecar_path) {
+  toml::table doc;
+  try {
+    doc = toml::parse(ReadFile(sidecar_path, "sidecar"), sidecar_path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << "sidecar " << sidecar_path << ":" << e.source().begin.line << ": " << e.description();
+    Fail(msg.str());
+  }
+  auto urdf = doc["robot"]["urdf"].value<std::string>();
+  if (!urdf) Fail("sidecar " + sidecar_path + ": missing key 'robot.urdf'");
+  const std::filesystem::path urdf_path =
+      std::filesystem::path(sidecar_path).parent_path() / *urdf;
+  return LoadRobotModel(urdf_path.string(), sidecar_path);
+}
+
+std::string DefaultDataDir() {
+  if (const char* dir = std::getenv("KICKBENCH_DATA_DIR"); dir != nullptr && *dir != '\0') {
+    return dir;
+  }
+  return KICKBENCH_DEFAULT_DATA_DIR;
+}
+
+std::string DefaultSidecarPath() { return DefaultDataDir() + "/nao_v5.toml"; }
+
+}  // namespace kickbench::robot_model

@@ -1,0 +1,28 @@
+# tests/: GoogleTest, one executable per folder it mirrors.
+include(GoogleTest)
+function(kickbench_test_folder folder)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
+  if(NOT srcs)
+    return()
+  endif()
+  set(target ${folder}_tests)
+  add_executable(${target} ${srcs})
+  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${target} PRIVATE
+    KICKBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    KICKBENCH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    KICKBENCH_BINARY="$<TARGET_FILE:kickbench>")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+kickbench_test_folder(stats kb_stats)
+kickbench_test_folder(plotting kb_plotting)
+kickbench_test_folder(robot_model kb_robot_model)
+kickbench_test_folder(kickstack kb_kickstack)
+kickbench_test_folder(harness kb_harness)
+kickbench_test_folder(apps kb_harness nlohmann_json::nlohmann_json)
+
+# The command-line tests run the real binary.
+if(TARGET apps_tests)
+  add_dependencies(apps_tests kickbench)
+endif()

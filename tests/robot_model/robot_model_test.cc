@@ -1,0 +1,139 @@
+#include "robot_model/robot_model.h"
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "robot_model/kinematics.h"
+#include "tests/robot_model/test_util.h"
+
+namespace kickbench::robot_model {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::DefaultModel;
+
+TEST(RobotModel, HasAllJointsWithCoupledHipYawPitch) {
+  const RobotModel& model = DefaultModel();
+  // 26 revolute joints in the URDF, RHipYawPitch driven by the LHipYawPitch motor: 25 DOF.
+  EXPECT_EQ(model.num_joints(), 26);
+  int independent = 0;
+  for (const Joint& j : model.joints()) independent += j.mimic_joint < 0;
+  EXPECT_EQ(independent, 25);
+  const Joint& r = model.joints()[model.JointIndex("RHipYawPitch")];
+  EXPECT_EQ(r.mimic_joint, model.JointIndex("LHipYawPitch"));
+  Eigen::VectorXd q = model.ZeroConfiguration();
+  q[model.JointIndex("LHipYawPitch")] = -0.3;
+  EXPECT_DOUBLE_EQ(model.EnforceCoupling(q)[model.JointIndex("RHipYawPitch")], -0.3);
+}
+
+TEST(RobotModel, ZeroPoseMassCenterOfMassAndSoles) {
+  const RobotModel& model = DefaultModel();
+  EXPECT_NEAR(model.total_mass(), 5.305, 0.001 * 5.305);
+  const Eigen::Vector3d com = ComputeCenterOfMass(model, model.ZeroConfiguration());
+  EXPECT_NEAR(com.x(), 0.0212, 0.0005);
+  EXPECT_NEAR(com.y(), 0.0, 0.0005);
+  EXPECT_NEAR(com.z(), -0.0356, 0.0005);
+  const auto X = ComputeLinkPoses(model, model.ZeroConfiguration());
+  for (const char* sole : {"LSole", "RSole"}) {
+    // Foot height 45.19 mm (Aldebaran's documentation): 85 + 100 + 102.9 + 45.19 mm.
+    EXPECT_NEAR(FramePose(model, X, model.FrameIndex(sole)).translation().z(), -0.33309, 1e-12);
+  }
+}
+
+TEST(RobotModel, SidecarParametersAreRead) {
+  const RobotModel& model = DefaultModel();
+  const Joint& knee = model.joints()[model.JointIndex("LKneePitch")];
+  EXPECT_EQ(knee.actuator.type, "leg_131");
+  EXPECT_DOUBLE_EQ(knee.actuator.gear_ratio, 130.85);
+  EXPECT_DOUBLE_EQ(knee.actuator.velocity_limit, 6.40);
+  EXPECT_EQ(model.actuation().delay_cycles, 3);
+  EXPECT_NEAR(model.encoder().resolution(), 2 * M_PI / 4096, 1e-15);
+  EXPECT_NEAR(model.Pose("stand")[model.JointIndex("RKneePitch")], 50 * M_PI / 180, 1e-12);
+}
+
+// Copies the default description to a temporary directory, applying a regex edit to one
+// of the two files, and returns the loader's error message.
+std::string LoadErrorAfterEdit(const std::string& file, const std::string& pattern,
+                               const std::string& replacement) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("kickbench_rm_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const char* name : {"nao_v5.urdf", "nao_v5.toml"}) {
+    std::ifstream in(DefaultDataDir() + "/" + name);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = ss.str();
+    if (file == name) {
+      const std::string edited = std::regex_replace(text, std::regex(pattern), replacement,
+                                                    std::regex_constants::format_first_only);
+      EXPECT_NE(edited, text) << "pattern did not match: " << pattern;
+      text = edited;
+    }
+    std::ofstream(dir / name) << text;
+  }
+  try {
+    LoadRobotModel((dir / "nao_v5.toml").string());
+  } catch (const std::invalid_argument& e) {
+    fs::remove_all(dir);
+    return e.what();
+  }
+  fs::remove_all(dir);
+  return "no error";
+}
+
+TEST(RobotModelErrors, MissingFile) {
+  try {
+    LoadRobotModel("/nonexistent/robot.toml");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/robot.toml: cannot open file"));
+  }
+}
+
+TEST(RobotModelErrors, MalformedUrdf) {
+  const std::string msg = LoadErrorAfterEdit("nao_v5.urdf", "</robot>", "");
+  EXPECT_THAT(msg, HasSubstr("nao_v5.urdf"));
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+}
+
+TEST(RobotModelErrors, UrdfLinkWithoutMass) {
+  const std::string msg = LoadErrorAfterEdit(
+      "nao_v5.urdf", R"(<mass value="0.30142"/>)", R"(<mass value="0"/>)");
+  EXPECT_THAT(msg, HasSubstr("LTibia"));
+}
+
+TEST(RobotModelErrors, SidecarUnknownKey) {
+  const std::string msg = LoadErrorAfterEdit("nao_v5.toml", R"(bits = 12)", "bits = 12\nbitz = 3");
+  EXPECT_THAT(msg, HasSubstr("unknown key 'sensors.encoder.bitz'"));
+}
+
+TEST(RobotModelErrors, SidecarWrongType) {
+  const std::string msg =
+      LoadErrorAfterEdit("nao_v5.toml", R"(delay_cycles = 3)", R"(delay_cycles = "three")");
+  EXPECT_THAT(msg, HasSubstr("key 'actuation.delay_cycles': expected an integer, got string 'three'"));
+}
+
+TEST(RobotModelErrors, SidecarMissingKey) {
+  const std::string msg = LoadErrorAfterEdit("nao_v5.toml", R"(noise_sd_deg = 0.03)", "");
+  EXPECT_THAT(msg, HasSubstr("missing key 'sensors.encoder.noise_sd_deg'"));
+}
+
+TEST(RobotModelErrors, SidecarDisagreesWithUrdf) {
+  const std::string msg = LoadErrorAfterEdit("nao_v5.toml", R"(torque_limit_Nm = 8.5)",
+                                             "torque_limit_Nm = 9.5");
+  EXPECT_THAT(msg, HasSubstr("but URDF"));
+}
+
+TEST(RobotModelErrors, PoseOutsideLimits) {
+  const std::string msg = LoadErrorAfterEdit("nao_v5.toml", R"(LKneePitch = 50.0)", "LKneePitch = 150.0");
+  EXPECT_THAT(msg, HasSubstr("key 'poses.stand.LKneePitch': expected an angle within"));
+}
+
+}  // namespace
+}  // namespace kickbench::robot_model
