@@ -1,0 +1,63 @@
+// build/kickbench: the command line of the kickbench harness. See README.md and docs/cli.md.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/command.h"
+
+int main(int argc, char** argv) {
+  using namespace kickbench::apps;
+  CLI::App app{"kickbench: Monte Carlo evaluation of NAO kick motions in Bullet"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(KICKBENCH_VERSION) + " (" +
+                                        KICKBENCH_BUILD_TYPE + ")");
+  CommandRegistry registry;
+  RegisterRobotCommand(app, registry);
+  RegisterSimCommand(app, registry);
+  RegisterStatsCommand(app, registry);
+  RegisterMotorCommand(app, registry);
+
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "kickbench: unknown command '" << argv[1] << "' (expected one of: " << names
+                << "; see --help)\n";
+      return 2;
+    }
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "kickbench: " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  const CommandRunner* run = registry.Find();
+  if (run == nullptr) {
+    std::cerr << "kickbench: no command given (see --help)\n";
+    return 2;
+  }
+  try {
+    return (*run)();
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "kickbench: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "kickbench: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,67 @@
+#include "apps/output.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace kickbench::apps {
+
+void WriteFileAtomically(const std::string& path, const std::string& content) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  std::error_code ec;
+  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
+  const fs::path tmp = target.string() + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw std::invalid_argument("cannot write " + path + ": cannot create " + tmp.string());
+    out << content;
+    out.flush();
+    if (!out) throw std::invalid_argument("cannot write " + path + ": write failed");
+  }
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp);
+    throw std::invalid_argument("cannot write " + path + ": " + ec.message());
+  }
+}
+
+nlohmann::json ContextBlock(int threads, uint64_t seed) {
+  char host[256] = "unknown";
+  ::gethostname(host, sizeof host - 1);
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return {{"code_version", KICKBENCH_VERSION},
+          {"build_type", KICKBENCH_BUILD_TYPE},
+          {"host", host},
+          {"threads", threads},
+          {"seed", seed},
+          {"date", date}};
+}
+
+void WarnIfNotRelease() {
+  if (std::string(KICKBENCH_BUILD_TYPE) != "Release") {
+    std::cerr << "kickbench: WARNING: this is a " << KICKBENCH_BUILD_TYPE
+              << " build; timings and speed figures are not representative\n";
+  }
+}
+
+Eigen::Vector2d ParsePair(const std::string& option, const std::string& value) {
+  std::istringstream in(value);
+  double x, y;
+  char comma;
+  if (!(in >> x >> comma >> y) || comma != ',' || !(in >> std::ws).eof()) {
+    throw std::invalid_argument("option " + option + ": expected two numbers 'x,y', got '" + value + "'");
+  }
+  return Eigen::Vector2d(x, y);
+}
+
+}  // namespace kickbench::apps

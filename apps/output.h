@@ -1,0 +1,28 @@
+// Small helpers shared by the command modules: result files written atomically, the context
+// block every result file starts with, and parsing of "x,y" options.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+namespace kickbench::apps {
+
+// Writes `content` to `path` through a temporary file in the same directory and a rename, so
+// a reader never sees a half-written file. Creates missing parent directories. Throws
+// std::invalid_argument naming the path on failure.
+void WriteFileAtomically(const std::string& path, const std::string& content);
+
+// Context block: code version, build type, host, threads, seed, date (UTC, ISO 8601).
+nlohmann::json ContextBlock(int threads, uint64_t seed);
+
+// Prints a loud warning on stderr when the binary is not a Release build (measurements
+// from Debug builds are meaningless).
+void WarnIfNotRelease();
+
+// Parses "x,y" (two numbers separated by a comma) for option `option`; throws
+// std::invalid_argument naming the option and the value.
+Eigen::Vector2d ParsePair(const std::string& option, const std::string& value);
+
+}  // namespace kickbench::apps
