@@ -421,6 +421,7 @@ void SimWorld::StepPhysics() {
   if (bt_->ball) bt_->ball->clearForcesAndTorques();
   bt_->world->stepSimulation(config_.physics_step, 0, config_.physics_step);
   ++step_count_;
+  AccumulateContacts();
   for (int j = 0; j < model_.num_joints(); ++j) {
     const double tau = bt_->motors[j]->getAppliedImpulse(0) / config_.physics_step;
     extremes_.max_abs_torque[j] = std::max(extremes_.max_abs_torque[j], std::abs(tau));
@@ -436,7 +437,46 @@ void SimWorld::StepControlCycle(const Eigen::VectorXd& command) {
   targets_ = delay_line_.Push(model_.EnforceCoupling(command));
   extremes_.max_abs_torque.setZero();
   extremes_.max_abs_velocity.setZero();
+  contacts_ = ContactSummary{};
+  cop_moment_.setZero();
   for (int i = 0; i < steps_per_cycle_; ++i) StepPhysics();
+  if (contacts_.floor_normal_force > 0) contacts_.p_WCop = cop_moment_ / contacts_.floor_normal_force;
+  contacts_.floor_normal_force /= steps_per_cycle_;
+}
+
+void SimWorld::AccumulateContacts() {
+  Bullet& b = *bt_;
+  const double dt = config_.physics_step;
+  btDispatcher* dispatcher = b.world->getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* c = manifold->getBody1();
+    const bool a_floor = a == b.floor.get(), c_floor = c == b.floor.get();
+    const bool a_ball = b.ball_collider && a == b.ball_collider.get();
+    const bool c_ball = b.ball_collider && c == b.ball_collider.get();
+    const btMultiBodyLinkCollider* robot_part = nullptr;
+    for (const btCollisionObject* o : {a, c}) {
+      const auto* col = btMultiBodyLinkCollider::upcast(o);
+      if (col != nullptr && col->m_multiBody == b.robot.get()) robot_part = col;
+    }
+    if (robot_part == nullptr) continue;
+    for (int i = 0; i < manifold->getNumContacts(); ++i) {
+      const btManifoldPoint& pt = manifold->getContactPoint(i);
+      const double impulse = pt.getAppliedImpulse();
+      if (impulse <= 0) continue;
+      if (a_floor || c_floor) {
+        const btVector3& p = a_floor ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
+        const double f = impulse / dt;
+        contacts_.floor_normal_force += f;
+        cop_moment_ += f * ToEigen(p);
+      } else if (a_ball || c_ball) {
+        contacts_.ball_robot_impulse += impulse;
+        const int bullet_link = robot_part->m_link;
+        contacts_.ball_robot_link = bullet_link < 0 ? 0 : model_.joints()[bullet_link].child_link;
+      }
+    }
+  }
 }
 
 std::vector<Eigen::Isometry3d> SimWorld::LinkPosesFromBullet() const {

@@ -69,6 +69,15 @@ struct BallState {
   Eigen::Vector3d w_WBall = Eigen::Vector3d::Zero();
 };
 
+// Contact forces of the last control cycle, averaged over its physics steps.
+struct ContactSummary {
+  double floor_normal_force = 0.0;                  // N, floor on the robot
+  Eigen::Vector3d p_WCop = Eigen::Vector3d::Zero(); // centre of pressure on the floor
+                                                    // (meaningful when the force is > 0)
+  double ball_robot_impulse = 0.0;                  // N s, summed over the cycle
+  int ball_robot_link = -1;                         // link that touched the ball last, or -1
+};
+
 // Extremes over the physics steps of the last control cycle, per joint (num_joints).
 struct CycleExtremes {
   Eigen::VectorXd max_abs_torque;    // N m, applied servo torque
@@ -110,6 +119,7 @@ class SimWorld {
   RobotState robot_state() const;
   BallState ball_state() const;
   const CycleExtremes& last_cycle_extremes() const { return extremes_; }
+  const ContactSummary& last_cycle_contacts() const { return contacts_; }
   const Eigen::VectorXd& servo_targets() const { return targets_; }
   const CommandDelayLine& delay_line() const { return delay_line_; }
   // Link poses (num_links) and whole-body CoM as Bullet has them (for cross-checks).
@@ -126,6 +136,7 @@ class SimWorld {
   void BuildRobot();
   void BuildBall();
   void UpdateServos();
+  void AccumulateContacts();
   Eigen::Vector3d ImuPointVelocity() const;
 
   const robot_model::RobotModel& model_;
@@ -135,6 +146,8 @@ class SimWorld {
   CommandDelayLine delay_line_;
   Eigen::VectorXd targets_;
   CycleExtremes extremes_;
+  ContactSummary contacts_;
+  Eigen::Vector3d cop_moment_ = Eigen::Vector3d::Zero();  // sum of f_i p_i over the cycle
   std::unique_ptr<Bullet> bt_;
   Rng encoder_rng_, imu_rng_;
   int64_t step_count_ = 0;

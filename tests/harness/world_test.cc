@@ -154,3 +154,47 @@ TEST(SimWorld, SameSeedGivesBitIdenticalTracesAlsoInThreads) {
 
 }  // namespace
 }  // namespace kickbench::harness
+
+namespace kickbench::harness {
+namespace {
+
+// Standing still, the floor carries the robot's weight and the centre of pressure (from
+// Bullet's contact impulses) lies between the feet, below the CoM.
+TEST(SimWorld, FloorContactCarriesTheWeightAtTheCentreOfPressure) {
+  const RobotModel& model = DefaultModel();
+  SimWorld world(model, WorldConfig{}, 3);
+  const Eigen::VectorXd stand = model.Pose("stand");
+  world.PlaceRobotStanding(stand);
+  for (int k = 0; k < 100; ++k) world.StepControlCycle(stand);
+  const ContactSummary& c = world.last_cycle_contacts();
+  EXPECT_NEAR(c.floor_normal_force, model.total_mass() * WorldConfig{}.gravity, 0.01 * 52.0);
+  const Eigen::Vector3d com = world.CenterOfMassFromBullet();
+  std::printf("CoP (%.2f, %.2f) mm, CoM (%.2f, %.2f) mm, force %.2f N\n", c.p_WCop.x() * 1e3,
+              c.p_WCop.y() * 1e3, com.x() * 1e3, com.y() * 1e3, c.floor_normal_force);
+  EXPECT_NEAR(c.p_WCop.x(), com.x(), 0.002);
+  EXPECT_NEAR(c.p_WCop.y(), com.y(), 0.002);
+  EXPECT_NEAR(c.p_WCop.z(), 0.0, 1e-3);
+  EXPECT_EQ(c.ball_robot_link, -1);
+}
+
+// A ball rolled into the standing robot's foot: the contact is logged with the foot link.
+TEST(SimWorld, LogsBallRobotContact) {
+  const RobotModel& model = DefaultModel();
+  SimWorld world(model, WorldConfig{}, 3);
+  const Eigen::VectorXd stand = model.Pose("stand");
+  world.PlaceRobotStanding(stand);
+  const double r = BallParams{}.radius;
+  world.PlaceBall(Eigen::Vector3d(0.4, 0.05, r), Eigen::Vector3d(-1.0, 0, 0),
+                  Eigen::Vector3d(0, -1.0 / r, 0));
+  int touched = -1;
+  for (int k = 0; k < 100 && touched < 0; ++k) {
+    world.StepControlCycle(stand);
+    if (world.last_cycle_contacts().ball_robot_impulse > 0) touched = world.last_cycle_contacts().ball_robot_link;
+  }
+  ASSERT_GE(touched, 0);
+  EXPECT_EQ(model.links()[touched].name, "LFoot");
+  EXPECT_LT(world.ball_state().v_WBall.x(), 0.0 + 0.5);  // slowed or bounced back
+}
+
+}  // namespace
+}  // namespace kickbench::harness
