@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "robot_model/motor_identification.h"
+#include "tests/apps/cli_test_util.h"
 #include "robot_model/pt2_parameters_io.h"
 #include "robot_model/step_response_io.h"
 
@@ -26,41 +27,12 @@ namespace fs = std::filesystem;
 namespace rm = kickbench::robot_model;
 using ::testing::HasSubstr;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using testing::ReadAll;
+using testing::RunResult;
 
-std::string Binary() {
-  const char* env = std::getenv("KICKBENCH_BINARY");
-  return env != nullptr && *env != '\0' ? env : KICKBENCH_BINARY;
-}
-
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class MotorCli : public ::testing::Test {
+class MotorCli : public testing::CliTest {
  protected:
-  void SetUp() override {
-    ASSERT_TRUE(fs::exists(Binary())) << "kickbench binary not found at " << Binary();
-    dir_ = fs::temp_directory_path() /
-           ("kickbench_motor_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-
-  std::string Write(const std::string& name, const std::string& text) {
-    std::ofstream(Path(name)) << text;
-    return Path(name);
-  }
 
   // Noise-free step responses of two joints with known parameters.
   std::string WriteSteps(const std::string& name) {
@@ -77,31 +49,8 @@ class MotorCli : public ::testing::Test {
     return Path(name);
   }
 
-  RunResult Run(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt";
-    const fs::path err = dir_ / "stderr.txt";
-    const std::string command =
-        "'" + Binary() + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    RunResult r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = ReadAll(out);
-    r.err = ReadAll(err);
-    return r;
-  }
-
-  // Expects exit status 2 and exactly one line on stderr containing every fragment.
-  void ExpectInputError(const std::string& args, const std::vector<std::string>& fragments) {
-    const RunResult r = Run(args);
-    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out << r.err;
-    ASSERT_FALSE(r.err.empty()) << args;
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
-    for (const std::string& f : fragments) EXPECT_THAT(r.err, HasSubstr(f)) << args;
-  }
-
   const rm::Pt2Parameters kHipPitch{0.03125, 0.637515, 6.601306, 1.0};
   const rm::Pt2Parameters kKnee{0.020888, 0.785481, 7.251227, 1.0};
-  fs::path dir_;
 };
 
 TEST_F(MotorCli, FitPrintsATableAndWritesTheSidecarTables) {

@@ -14,76 +14,22 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/apps/cli_test_util.h"
+
 namespace kickbench::apps {
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string Binary() {
-  // KICKBENCH_BINARY in the environment overrides the built-in path (e.g. another build).
-  const char* env = std::getenv("KICKBENCH_BINARY");
-  return env != nullptr && *env != '\0' ? env : KICKBENCH_BINARY;
-}
-
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::ReadAll;
+using testing::RunResult;
 
 std::string Reference(const std::string& name) {
   return std::string(KICKBENCH_SHARED_DIR) + "/reference/data/" + name;
 }
 
-class StatsCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    ASSERT_TRUE(fs::exists(Binary())) << "kickbench binary not found at " << Binary();
-    dir_ = fs::temp_directory_path() /
-           ("kickbench_stats_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string Write(const std::string& name, const std::string& text) {
-    const fs::path path = dir_ / name;
-    std::ofstream(path) << text;
-    return path.string();
-  }
-
-  RunResult Run(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt";
-    const fs::path err = dir_ / "stderr.txt";
-    const std::string command =
-        "'" + Binary() + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    RunResult r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = ReadAll(out);
-    r.err = ReadAll(err);
-    return r;
-  }
-
-  // Expects exit status 2 and exactly one line on stderr containing every fragment.
-  void ExpectInputError(const std::string& args, const std::vector<std::string>& fragments) {
-    const RunResult r = Run(args);
-    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out << r.err;
-    ASSERT_FALSE(r.err.empty()) << args;
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
-    for (const auto& f : fragments) EXPECT_THAT(r.err, HasSubstr(f)) << args;
-  }
-
-  fs::path dir_;
-};
+using StatsCli = testing::CliTest;
 
 double RelativeError(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
