@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   RegisterSimCommand(app, registry);
   RegisterStatsCommand(app, registry);
   RegisterMotorCommand(app, registry);
+  RegisterDmpCommand(app, registry);
 
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
