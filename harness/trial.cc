@@ -1,0 +1,248 @@
+#include "harness/trial.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "harness/random.h"
+
+namespace kickbench::harness {
+namespace {
+
+bool IsLegJoint(const std::string& name) {
+  for (const char* s : {"HipYawPitch", "HipRoll", "HipPitch", "KneePitch", "AnklePitch", "AnkleRoll"}) {
+    if (name.find(s) != std::string::npos) return true;
+  }
+  return false;
+}
+
+bool EndsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// Bottom corners of the feet's collision boxes that touch the floor (within 5 mm), in W.
+std::vector<Eigen::Vector2d> SupportPoints(const robot_model::RobotModel& model,
+                                           const std::vector<Eigen::Isometry3d>& X_WL) {
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i < model.num_links(); ++i) {
+    if (!EndsWith(model.links()[i].name, "Foot")) continue;
+    for (const robot_model::CollisionShape& s : model.links()[i].collisions) {
+      if (s.type != robot_model::CollisionShape::Type::kBox) continue;
+      for (int c = 0; c < 4; ++c) {
+        const Eigen::Vector3d corner((c & 1 ? 0.5 : -0.5) * s.box_size.x(),
+                                     (c & 2 ? 0.5 : -0.5) * s.box_size.y(), -0.5 * s.box_size.z());
+        const Eigen::Vector3d p = X_WL[i] * s.X_LS * corner;
+        if (p.z() < 0.005) points.push_back(p.head<2>());
+      }
+    }
+  }
+  return points;
+}
+
+double Cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+}
+
+double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+}  // namespace
+
+double DistanceOutsideConvexHull(std::vector<Eigen::Vector2d> pts, const Eigen::Vector2d& p) {
+  if (pts.empty()) return 0.0;
+  // Andrew's monotone chain.
+  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  std::vector<Eigen::Vector2d> hull(2 * pts.size());
+  size_t k = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && Cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && Cross(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0) --k;
+    hull[k++] = pts[i - 1];
+  }
+  hull.resize(k > 1 ? k - 1 : k);
+  if (hull.size() == 1) return (hull[0] - p).norm();
+  bool inside = hull.size() >= 3;
+  double d = 1e300;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d& a = hull[i];
+    const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
+    if (Cross(a, b, p) < 0) inside = false;
+    d = std::min(d, DistanceToSegment(p, a, b));
+  }
+  return inside ? 0.0 : d;
+}
+
+uint64_t TrialSeed(uint64_t suite_seed, const std::string& condition, int index) {
+  return DeriveSeed(DeriveSeed(suite_seed, condition), static_cast<uint64_t>(index));
+}
+
+TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spec,
+                      const ControllerFactory& factory, const TrialObserver& observer) {
+  const Perturbations& pert = spec.perturbations;
+  Rng rng(DeriveSeed(spec.seed, "perturbations"));
+  // Draw every perturbation in a fixed order, used or not, so that switching one off does
+  // not change the others.
+  WorldConfig config = spec.world;
+  config.sensor_noise = pert.sensor_noise;
+  config.ball.rolling_deceleration *= std::max(0.0, 1.0 + rng.Gaussian(0.0, pert.rolling_deceleration_sd));
+  std::vector<JointVariation> variation(model.num_joints());
+  for (int j = 0; j < model.num_joints(); ++j) {
+    variation[j].gain_scale = std::max(0.2, 1.0 + rng.Gaussian(0.0, pert.actuator_gain_sd));
+    variation[j].torque_scale = std::max(0.2, 1.0 + rng.Gaussian(0.0, pert.actuator_torque_sd));
+    const bool worn = rng.Uniform() < pert.worn_joint_probability;
+    if (worn && IsLegJoint(model.joints()[j].name)) {
+      variation[j].delay_cycles = model.actuation().delay_cycles + 1;
+    }
+  }
+  Eigen::VectorXd q0 = model.Pose(spec.initial_pose);
+  for (int j = 0; j < model.num_joints(); ++j) {
+    const double noise = rng.Gaussian(0.0, pert.initial_joint_sd);
+    if (IsLegJoint(model.joints()[j].name)) q0[j] += noise;
+  }
+  q0 = model.ClampToLimits(q0);
+  const Eigen::Vector2d ball_offset(rng.Gaussian(0.0, pert.ball_placement_sd),
+                                    rng.Gaussian(0.0, pert.ball_placement_sd));
+  const Eigen::Vector2d perception(rng.Gaussian(0.0, pert.ball_perception_sd),
+                                   rng.Gaussian(0.0, pert.ball_perception_sd));
+
+  TrialOutcome out;
+  out.condition = spec.condition;
+  out.index = spec.index;
+  out.seed = spec.seed;
+
+  SimWorld world(model, config, spec.seed, variation);
+  world.PlaceRobotStanding(q0);
+  const double r = config.ball.radius;
+  out.p_WBallStart = spec.p_WBall + ball_offset;
+  world.PlaceBall(Eigen::Vector3d(out.p_WBallStart.x(), out.p_WBallStart.y(), r));
+
+  TrialContext context;
+  context.p_WBall_perceived = out.p_WBallStart + perception;
+  context.seed = DeriveSeed(spec.seed, "controller");
+  std::unique_ptr<kickstack::Controller> controller = factory(model, spec, context);
+
+  const double period = model.actuation().control_period;
+  const int max_cycles = static_cast<int>(std::lround(spec.max_duration / period));
+  std::vector<Eigen::Isometry3d> X_prev = world.LinkPosesFromBullet();
+  int rest_cycles = 0;
+  bool ended = false;
+  for (int k = 0; k < max_cycles && !ended; ++k) {
+    const SensorReading reading = world.ReadSensors();
+    kickstack::ControllerInput in;
+    in.time_s = reading.time;
+    in.joint_angles = reading.joint_angles;
+    in.torso_roll = reading.torso_roll;
+    in.torso_pitch = reading.torso_pitch;
+    in.gyro = reading.gyro;
+    in.accel = reading.accel;
+    const Eigen::VectorXd command = controller->Step(in);
+    world.StepControlCycle(command);
+    if (observer) observer(world, *controller, reading, command);
+    if (out.motion_end_time < 0 && controller->Done()) out.motion_end_time = world.time();
+
+    const std::vector<Eigen::Isometry3d> X = world.LinkPosesFromBullet();
+    const ContactSummary& contacts = world.last_cycle_contacts();
+    if (out.contact_time < 0 && contacts.ball_robot_link >= 0) {
+      out.contact_time = world.time();
+      out.contact_link = model.links()[contacts.ball_robot_link].name;
+      out.contact_link_speed =
+          (X[contacts.ball_robot_link].translation() - X_prev[contacts.ball_robot_link].translation()).norm() /
+          period;
+    }
+    const bool fallen = world.Fallen();
+    if (fallen && !out.fell) out.fell = true;
+    if (!out.fell && contacts.floor_normal_force > 0) {
+      out.max_zmp_excursion = std::max(
+          out.max_zmp_excursion, DistanceOutsideConvexHull(SupportPoints(model, X), contacts.p_WCop.head<2>()));
+    }
+    X_prev = X;
+
+    const BallState ball = world.ball_state();
+    const RobotState robot = world.robot_state();
+    if (!ball.p_WBall.allFinite() || !robot.q.allFinite() || !robot.X_WT.translation().allFinite()) {
+      out.status = "diverged";
+      ended = true;
+      break;
+    }
+    rest_cycles = ball.v_WBall.head<2>().norm() < spec.ball_rest_speed ? rest_cycles + 1 : 0;
+    const bool motion_over = controller->Done() || out.fell;
+    if (motion_over && rest_cycles >= 10 && (out.contact_time >= 0 || world.time() > out.motion_end_time + 1.0)) {
+      ended = true;
+    }
+  }
+  out.sim_time = world.time();
+  const BallState ball = world.ball_state();
+  out.p_WBallRest = ball.p_WBall.head<2>();
+  const Eigen::Vector2d d = out.p_WBallRest - out.p_WBallStart;
+  out.distance = d.norm();
+  const Eigen::Vector2d dir(std::cos(spec.kick_direction), std::sin(spec.kick_direction));
+  out.angle = out.distance > 0 ? std::atan2(dir.x() * d.y() - dir.y() * d.x(), dir.dot(d)) : 0.0;
+  if (out.status.empty()) {
+    if (out.fell) {
+      out.status = "fell";
+    } else if (!ended) {
+      out.status = "timeout";
+    } else if (out.contact_time < 0) {
+      out.status = "no_contact";
+    } else {
+      out.status = "ok";
+    }
+  }
+  return out;
+}
+
+std::vector<TrialOutcome> RunTrials(const robot_model::RobotModel& model,
+                                    const std::vector<TrialSpec>& specs,
+                                    const ControllerFactory& factory, int threads,
+                                    const std::function<void(int done)>& progress) {
+  std::vector<TrialOutcome> outcomes(specs.size());
+  std::atomic<int> done{0};
+  std::mutex progress_mutex;
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(size_t{0}, specs.size(), [&](size_t i) {
+      outcomes[i] = RunTrial(model, specs[i], factory);
+      const int n = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(n);
+      }
+    });
+  });
+  return outcomes;
+}
+
+std::string TrialsCsvHeader() {
+  return "condition,trial,seed,status,fell,ball_start_x_m,ball_start_y_m,ball_rest_x_m,"
+         "ball_rest_y_m,distance_m,angle_deg,contact_time_s,contact_link,"
+         "contact_link_speed_m_s,max_zmp_excursion_m,motion_end_time_s,sim_time_s\n";
+}
+
+std::string TrialCsvRow(const TrialOutcome& o) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "%s,%d,%llu,%s,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.3f,%s,%.4f,%.6f,%.3f,%.3f\n",
+                o.condition.c_str(), o.index, static_cast<unsigned long long>(o.seed),
+                o.status.c_str(), o.fell ? 1 : 0, o.p_WBallStart.x(), o.p_WBallStart.y(),
+                o.p_WBallRest.x(), o.p_WBallRest.y(), o.distance, o.angle * 180.0 / M_PI,
+                o.contact_time, o.contact_link.empty() ? "none" : o.contact_link.c_str(),
+                o.contact_link_speed, o.max_zmp_excursion, o.motion_end_time, o.sim_time);
+  return buf;
+}
+
+}  // namespace kickbench::harness

@@ -1,0 +1,110 @@
+// One Monte Carlo trial: a fresh world, sampled perturbations, a controller, the outcome.
+//
+// Data flow (shared/DESIGN.md): TrialSpec (condition + index + derived seed) -> perturbations
+// sampled from the seed -> a fresh SimWorld from the shared const RobotModel -> every 10 ms:
+// sensors -> controller -> command -> delay line -> servos -> until the motion has ended and
+// the ball is at rest (or the time limit) -> TrialOutcome. The outcome depends only on the
+// spec, the controller and the code: trials may run in any order on any thread.
+//
+// Frames: W is the field; the robot starts with its torso above the origin facing +x; the
+// intended kick direction is +x unless the spec says otherwise. Units: SI.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "harness/world.h"
+#include "kickstack/controller.h"
+#include "robot_model/robot_model.h"
+
+namespace kickbench::harness {
+
+// Per-trial Monte Carlo perturbations (standard deviations; 0 switches one off). Defaults
+// are documented in docs/harness.md.
+struct Perturbations {
+  double ball_placement_sd = 0.005;       // m, per axis, where the ball really lies
+  double ball_perception_sd = 0.005;      // m, per axis, where the robot believes it lies
+  double initial_joint_sd = 0.5 * M_PI / 180;  // rad, leg joints of the initial pose
+  double actuator_gain_sd = 0.05;         // relative, per joint (robot-to-robot variation)
+  double actuator_torque_sd = 0.05;       // relative, per joint
+  double rolling_deceleration_sd = 0.10;  // relative, per trial
+  double worn_joint_probability = 0.0;    // chance that a leg joint responds after 40 ms
+  bool sensor_noise = true;
+};
+
+// What the controller may know at the start of a trial: the perceived ball position (true
+// position plus perception noise) in the frame of the robot's start pose (= W here).
+struct TrialContext {
+  Eigen::Vector2d p_WBall_perceived = Eigen::Vector2d::Zero();
+  uint64_t seed = 0;  // for controller-side randomness, if any
+};
+
+struct TrialSpec {
+  std::string condition;
+  int index = 0;
+  uint64_t seed = 0;                        // derived with TrialSeed
+  std::string initial_pose = "stand";
+  Eigen::Vector2d p_WBall = Eigen::Vector2d(0.16, 0.05);  // nominal ball position, m
+  double kick_direction = 0.0;              // rad from +x towards +y
+  double max_duration = 20.0;               // s of simulated time
+  double ball_rest_speed = 0.002;           // m/s: at rest below this for 0.1 s
+  Perturbations perturbations;
+  WorldConfig world;                        // ball and physics (before perturbation)
+};
+
+struct TrialOutcome {
+  std::string condition;
+  int index = 0;
+  uint64_t seed = 0;
+  std::string status;                       // ok, fell, timeout, no_contact, diverged
+  bool fell = false;
+  Eigen::Vector2d p_WBallStart = Eigen::Vector2d::Zero();
+  Eigen::Vector2d p_WBallRest = Eigen::Vector2d::Zero();
+  double distance = 0.0;                    // m, start to rest
+  double angle = 0.0;                       // rad, signed, displacement vs kick direction
+  double contact_time = -1.0;               // s, first foot-ball contact; -1: none
+  std::string contact_link;                 // the robot link that touched the ball first
+  double contact_link_speed = 0.0;          // m/s, that link's origin speed at first contact
+  double max_zmp_excursion = 0.0;           // m, largest distance of the centre of pressure
+                                            // outside the support polygon (0: inside)
+  double motion_end_time = -1.0;            // s, when the controller reported Done
+  double sim_time = 0.0;                    // s, simulated
+};
+
+// The seed of trial `index` of `condition` in a suite seeded with `suite_seed`.
+uint64_t TrialSeed(uint64_t suite_seed, const std::string& condition, int index);
+
+using ControllerFactory = std::function<std::unique_ptr<kickstack::Controller>(
+    const robot_model::RobotModel& model, const TrialSpec& spec, const TrialContext& context)>;
+
+// Optional per-cycle observer (for traces): called after each control cycle.
+using TrialObserver = std::function<void(const SimWorld& world, const kickstack::Controller& c,
+                                         const SensorReading& reading,
+                                         const Eigen::VectorXd& command)>;
+
+// Runs one trial. Thread-safe: builds its own world; `model` is shared read-only.
+TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spec,
+                      const ControllerFactory& factory, const TrialObserver& observer = {});
+
+// Runs trials on `threads` threads (TBB; 0 = all cores); the result order is the spec order,
+// and every result is identical to a serial run. `progress` (optional) is called after each
+// finished trial with the number done so far, from worker threads, serialised.
+std::vector<TrialOutcome> RunTrials(const robot_model::RobotModel& model,
+                                    const std::vector<TrialSpec>& specs,
+                                    const ControllerFactory& factory, int threads,
+                                    const std::function<void(int done)>& progress = {});
+
+// The per-trial CSV (header row; SI units in the names; no wall-clock values, so that equal
+// inputs give byte-identical files).
+std::string TrialsCsvHeader();
+std::string TrialCsvRow(const TrialOutcome& outcome);
+
+// Distance of point p outside the convex hull of `points` (0 inside). Exposed for tests.
+double DistanceOutsideConvexHull(std::vector<Eigen::Vector2d> points, const Eigen::Vector2d& p);
+
+}  // namespace kickbench::harness
