@@ -46,5 +46,6 @@ void RegisterSimCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterStatsCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterDmpCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterMotorCommand(CLI::App& app, CommandRegistry& registry);
+void RegisterKickCommand(CLI::App& app, CommandRegistry& registry);
 
 }  // namespace kickbench::apps

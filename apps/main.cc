@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   CommandRegistry registry;
   RegisterRobotCommand(app, registry);
   RegisterSimCommand(app, registry);
+  RegisterKickCommand(app, registry);
   RegisterStatsCommand(app, registry);
   RegisterMotorCommand(app, registry);
   RegisterDmpCommand(app, registry);

@@ -141,7 +141,9 @@ SimWorld::SimWorld(const robot_model::RobotModel& model, const WorldConfig& conf
   b.floor = std::make_unique<btRigidBody>(info);
   b.floor->setFriction(config.floor_friction);
   b.floor->setRollingFriction(0.0);
-  b.floor->setRestitution(1.0);  // restitution combines by product: the ball's own value counts
+  // Restitution combines by product: the floor's 0 makes every floor contact inelastic; the
+  // robot links' 1.0 (sidecar) makes the ball's own value the foot-ball restitution.
+  b.floor->setRestitution(0.0);
   b.world->addRigidBody(b.floor.get(), kFloorGroup, kRobotGroup | kBallGroup);
 
   BuildRobot();
@@ -237,8 +239,8 @@ void SimWorld::BuildRobot() {
     collider->setRestitution(contact.restitution);
     collider->setRollingFriction(0.0);
     b.shapes.push_back(std::move(compound));
-    b.world->addCollisionObject(collider.get(), touches ? kRobotGroup : 0,
-                                touches ? kFloorGroup | kBallGroup : 0);
+    const int robot_mask = kFloorGroup | (config_.ball_robot_contact ? kBallGroup : 0);
+    b.world->addCollisionObject(collider.get(), touches ? kRobotGroup : 0, touches ? robot_mask : 0);
     if (bullet_link < 0) {
       b.robot->setBaseCollider(collider.get());
     } else {
@@ -268,7 +270,8 @@ void SimWorld::BuildBall() {
   // combined coefficient is rf_ball * friction_floor + rf_floor * friction_ball, rf_floor = 0.
   b.ball_collider->setRollingFriction(p.rolling_deceleration * p.radius * (1 + p.inertia_factor) /
                                       (config_.gravity * config_.floor_friction));
-  b.world->addCollisionObject(b.ball_collider.get(), kBallGroup, kFloorGroup | kRobotGroup);
+  b.world->addCollisionObject(b.ball_collider.get(), kBallGroup,
+                              kFloorGroup | (config_.ball_robot_contact ? kRobotGroup : 0));
   b.ball->setBaseCollider(b.ball_collider.get());
   PlaceBall(Eigen::Vector3d(10.0, 10.0, p.radius));
 }

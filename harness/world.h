@@ -31,17 +31,19 @@ struct BallParams {
   double inertia_factor = 0.6;       // k in I = k m r^2 (hollow moulded ball)
   double rolling_deceleration = 0.3; // m/s^2, constant while rolling (B-Human 2015)
   double friction = 0.5;             // Coulomb, ball-floor (combined with the floor's 1.0)
-  double restitution = 0.0;
+  double restitution = 0.4;            // ball-robot, uncalibrated (a no-bounce ball: e <= 0.47);
+                                       // floor contacts are inelastic
 };
 
 struct WorldConfig {
   double physics_step = 0.001;  // s
   double gravity = 9.80665;     // m/s^2
   double floor_friction = 1.0;
-  int solver_iterations = 10;
+  int solver_iterations = 20;     // 10 left a 0.36 deg static sag (closed chain via the floor)
   bool sensor_noise = true;     // false: encoders quantise only, IMU exact
   bool fixed_base = false;      // true: the torso is held in place (suspended robot)
   bool with_ball = true;
+  bool ball_robot_contact = true;  // false: the ball passes through the robot (for tests)
   BallParams ball;
 };
 

@@ -321,7 +321,10 @@ TEST(ZmpEstimatorSim, TiltingOverTheHeelMovesTheAugmentedEstimateTowardsTheEdge)
   // The tip: from the first cycle with the sole rotated by more than 5 mrad to the end
   // (sole pitched 0.2 rad toes-up).
   size_t tip = 0;
-  while (tip < recs.size() && recs[tip].sole_pitch > -0.005) ++tip;
+  // The robot may rock onto its heels and back before it tips for good: take the last
+  // stretch of cycles with the sole rotated.
+  tip = recs.size();
+  while (tip > 0 && recs[tip - 1].sole_pitch < -0.005) --tip;
   ASSERT_LT(tip + 10, recs.size()) << "the robot did not tip over its heels";
   const size_t end = recs.size() - 1;
   ASSERT_LT(recs[end].sole_pitch, -0.15);
@@ -396,6 +399,9 @@ TEST(ZmpEstimatorSim, TiltingOverTheOuterEdgeMovesTheAugmentedEstimateTowardsThe
   const RobotModel& model = DefaultModel();
   WorldConfig config;
   config.with_ball = false;
+  // With 10 solver iterations the servos sag slightly under load (docs/harness.md), enough
+  // for this lean (ankle rolls near their limit) to carry the CoM past the outer edge.
+  config.solver_iterations = 10;
   SimWorld world(model, config, 8);
   const Eigen::VectorXd stand = model.Pose("stand");
   world.PlaceRobotStanding(stand);
@@ -419,7 +425,8 @@ TEST(ZmpEstimatorSim, TiltingOverTheOuterEdgeMovesTheAugmentedEstimateTowardsThe
       },
       {&printed_sign}, [](const CycleRecord& r) { return r.sole_roll < -0.2; });
   size_t tip = 0;
-  while (tip < recs.size() && recs[tip].sole_roll > -0.005) ++tip;
+  tip = recs.size();  // the last stretch with the sole rotated (see above)
+  while (tip > 0 && recs[tip - 1].sole_roll < -0.005) --tip;
   ASSERT_LT(tip + 10, recs.size()) << "the robot did not tip over the outer edge";
   const size_t end = recs.size() - 1;
   ASSERT_LT(recs[end].sole_roll, -0.15);

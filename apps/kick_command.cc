@@ -1,0 +1,105 @@
+// `kickbench kick`: one condition of 30 (or N) kicks, run in parallel; DIR/trials.csv and
+// DIR/summary.json (the paper's columns, Royston H and p), optionally a trace of trial 0.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/command.h"
+#include "apps/kick_condition.h"
+#include "apps/output.h"
+#include "harness/trial.h"
+#include "robot_model/robot_model.h"
+#include "stats/kick_statistics.h"
+
+namespace kickbench::apps {
+namespace {
+
+struct KickOptions {
+  std::string kick = "dmp";
+  std::string leg = "left";
+  int trials = 30;
+  uint64_t seed = 1;
+  int threads = 0;
+  std::string ball_offset_mm = "0,0";
+  double speed_fraction = 1.0;
+  std::string out;
+  bool trace = false;
+  bool json = false;
+  std::string robot;
+};
+
+int RunKick(const KickOptions& o) {
+  KickCondition condition;
+  condition.kick = ParseKickType("--kick", o.kick);
+  condition.leg = ParseLeg("--leg", o.leg);
+  condition.ball_offset = ParsePair("--ball-offset-mm", o.ball_offset_mm) * 1e-3;
+  condition.speed_fraction = o.speed_fraction;
+  condition.name = std::string(kickstack::KickTypeName(condition.kick)) + "_" + o.leg;
+  if (o.trials < 1 || o.trials > 100000) {
+    throw std::invalid_argument("option --trials: expected a count in [1, 100000], got " + std::to_string(o.trials));
+  }
+  if (!(o.speed_fraction > 0) || o.speed_fraction > 2) {
+    throw std::invalid_argument("option --speed-fraction: expected a value in (0, 2], got " +
+                                std::to_string(o.speed_fraction));
+  }
+  if (o.threads < 0) throw std::invalid_argument("option --threads: expected >= 0, got " + std::to_string(o.threads));
+  WarnIfNotRelease();
+  const robot_model::RobotModel model =
+      robot_model::LoadRobotModel(o.robot.empty() ? robot_model::DefaultSidecarPath() : o.robot);
+  const std::string out = o.out.empty() ? "results/kick_" + condition.name : o.out;
+  const KickSetup setup(model);
+
+  std::vector<harness::TrialSpec> specs;
+  for (int i = 0; i < o.trials; ++i) specs.push_back(setup.Spec(condition, o.seed, i));
+  const bool tty = ::isatty(2);
+  const auto progress = [&](int done) {
+    if (tty) std::fprintf(stderr, "\r%s: %d/%d kicks", condition.name.c_str(), done, o.trials);
+  };
+  const auto outcomes = harness::RunTrials(model, specs, setup.Factory(condition), o.threads, progress);
+  if (tty) std::fprintf(stderr, "\n");
+
+  std::string csv = harness::TrialsCsvHeader();
+  for (const auto& t : outcomes) csv += harness::TrialCsvRow(t);
+  const nlohmann::json summary = SummarizeCondition(condition, outcomes);
+  nlohmann::json doc = {{"context", ContextBlock(o.threads, o.seed)}, {"conditions", {summary}}};
+  WriteFileAtomically(out + "/trials.csv", csv);
+  WriteFileAtomically(out + "/summary.json", doc.dump(2) + "\n");
+  if (o.trace) WriteKickTrace(model, setup, condition, specs.front(), out);
+  if (o.json) {
+    std::cout << doc.dump(2) << "\n";
+  } else {
+    PrintConditionTable({summary});
+    std::printf("wrote %s/trials.csv and %s/summary.json%s\n", out.c_str(), out.c_str(),
+                o.trace ? " and the trace of trial 0" : "");
+  }
+  return 0;
+}
+
+}  // namespace
+
+void RegisterKickCommand(CLI::App& app, CommandRegistry& registry) {
+  auto o = std::make_shared<KickOptions>();
+  CLI::App* kick = app.add_subcommand("kick", "Run one condition of kicks on the simulated NAO (trials in parallel)");
+  kick->add_option("--kick", o->kick, "keyframe (the reference kick) or dmp (its DMP imitation)")->capture_default_str();
+  kick->add_option("--leg", o->leg, "Kicking leg: left or right")->capture_default_str();
+  kick->add_option("--trials", o->trials, "Number of kicks")->capture_default_str();
+  kick->add_option("--seed", o->seed, "Suite seed (trial seeds are derived from it)")->capture_default_str();
+  kick->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str();
+  kick->add_option("--ball-offset-mm", o->ball_offset_mm,
+                   "Ball offset 'x,y' from its nominal position (x forward, y left)")->capture_default_str();
+  kick->add_option("--speed-fraction", o->speed_fraction, "Fraction of the default kick speed")->capture_default_str();
+  kick->add_option("--out", o->out, "Output directory (default results/kick_<kick>_<leg>)");
+  kick->add_flag("--trace", o->trace, "Also write the per-cycle trace and figures of trial 0");
+  kick->add_flag("--json", o->json, "Print summary.json on stdout");
+  kick->add_option("--robot", o->robot, "Robot sidecar TOML (default: the NAO V5 in robot_model/data)");
+  registry.Add(kick, [o] { return RunKick(*o); });
+}
+
+}  // namespace kickbench::apps

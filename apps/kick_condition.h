@@ -1,0 +1,55 @@
+// A kick condition (kick type, leg, ball offset, speed) and what the `kick` and (later) `run`
+// commands do with it: trial specs, the controller factory, the per-condition summary, the
+// trace of one trial.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "harness/trial.h"
+#include "kickstack/kick_engine.h"
+#include "robot_model/robot_model.h"
+
+namespace kickbench::apps {
+
+struct KickCondition {
+  std::string name;
+  kickstack::KickType kick = kickstack::KickType::kDmp;
+  robot_model::Side leg = robot_model::Side::kLeft;
+  Eigen::Vector2d ball_offset = Eigen::Vector2d::Zero();  // m, from the nominal position
+  double speed_fraction = 1.0;
+  harness::Perturbations perturbations;
+};
+
+kickstack::KickType ParseKickType(const std::string& option, const std::string& value);
+robot_model::Side ParseLeg(const std::string& option, const std::string& value);
+
+// The shared, immutable part: the model and the kick engine's resources.
+class KickSetup {
+ public:
+  explicit KickSetup(const robot_model::RobotModel& model);
+  // The nominal ball position for a kick with `leg` (W): where the demonstrated kick-foot
+  // trajectory ends on it.
+  Eigen::Vector2d NominalBall(robot_model::Side leg) const;
+  harness::TrialSpec Spec(const KickCondition& c, uint64_t suite_seed, int index) const;
+  harness::ControllerFactory Factory(const KickCondition& c) const;
+  const std::shared_ptr<const kickstack::KickEngineResources>& resources() const { return resources_; }
+
+ private:
+  const robot_model::RobotModel& model_;
+  std::shared_ptr<const kickstack::KickEngineResources> resources_;
+};
+
+// The paper's columns and dispersion for one condition's outcomes (all kicks; falls counted).
+nlohmann::json SummarizeCondition(const KickCondition& c, const std::vector<harness::TrialOutcome>& outcomes);
+// A readable table of condition summaries on stdout.
+void PrintConditionTable(const std::vector<nlohmann::json>& summaries);
+// Runs `spec` once more with an observer and writes DIR/trace.csv (+ figures).
+void WriteKickTrace(const robot_model::RobotModel& model, const KickSetup& setup,
+                    const KickCondition& c, const harness::TrialSpec& spec, const std::string& dir);
+
+}  // namespace kickbench::apps

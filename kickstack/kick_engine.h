@@ -1,0 +1,161 @@
+// The kick engine: the paper's kick stack as one 100 Hz controller (paper sections 2-4;
+// shared reference "Engine state machine and balance"; docs/kick_engine.md).
+//
+// States (both kick types):
+//   settle        the initial pose is held for 0.5 s (the robot settles on its feet).
+//   weight_shift  the CoM moves over the support foot. DMP kick: the ZMP reference ramps
+//                 linearly from the estimated ZMP to zmp_target over 1.4 s and the LQR
+//                 preview controller moves the CoM; the kick starts once the estimated CoM
+//                 is within 8 mm of the target (the stability gate; or after gate_timeout).
+//                 Key-frame kick: the CoM follows a smooth (quintic) shift over the first
+//                 phase of the key-frame file, no ZMP feedback ("its own simpler balance").
+//   kick          DMP kick: the kick DMP (imitating the key-frame kick-foot trajectory) with
+//                 its goal from the ball position and its goal velocity from the requested
+//                 kick speed; then the foot keeps moving at the kick speed for 3 cycles.
+//                 Key-frame kick: the Bezier phases of the file, goal shifted to the ball.
+//   back_swing    a DMP without forcing term brings the foot back above its start position,
+//                 5 mm above the ground (1.0 s).
+//   lower         the foot is put down (0.2 s).
+//   return        the ZMP reference (DMP kick) or the CoM (key-frame kick) moves to the
+//                 middle between the feet (1.0 s); done once the estimated ZMP is within
+//                 8 mm of it (or after return_timeout).
+//   done          the last command is held.
+// Every cycle the CoM target (support-sole frame S) and the kick-sole pose (S) go through the
+// whole-body balance (torso translation and rotation with the analytic leg IK) to the joint
+// command. The estimated ZMP (motor-model prediction + FK + IMU, zmp_estimator.h) feeds the
+// preview controller's observer.
+//
+// Frames: W the robot's start frame (the torso's ground projection at the start, x forward),
+// S the support sole, K0 the kick-zero frame (the kick foot's start, parallel to S).
+// Units: SI. KickEngineResources are immutable and shared by all trials; a KickEngine is one
+// trial's controller (not thread-safe).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "kickstack/controller.h"
+#include "kickstack/dmp.h"
+#include "kickstack/keyframe_kick.h"
+#include "kickstack/preview_controller.h"
+#include "kickstack/whole_body_balance.h"
+#include "kickstack/zmp_estimator.h"
+#include "robot_model/leg_ik.h"
+#include "robot_model/robot_model.h"
+
+namespace kickbench::kickstack {
+
+enum class KickType { kKeyframe, kDmp };
+const char* KickTypeName(KickType type);  // "keyframe" / "dmp"
+
+struct KickEngineParams {
+  double settle_duration_s = 0.5;       // the initial pose is held first (the robot settles)
+  Eigen::Vector2d zmp_target_m = Eigen::Vector2d(0.025, 0.0);  // S frame (mirrored in y)
+  double weight_shift_duration_s = 1.4;
+  double gate_tolerance_m = 0.008;
+  double gate_timeout_s = 1.5;          // after the ramp
+  int extra_kick_cycles = 3;            // foot keeps moving at the kick speed
+  double back_swing_duration_s = 1.0;
+  double back_swing_height_m = 0.005;
+  double lower_duration_s = 0.2;
+  double return_duration_s = 1.0;
+  double return_tolerance_m = 0.008;
+  double return_timeout_s = 2.0;        // after the return ramp
+  double com_blend = 0.4;               // target = next + com_blend (previous - next)
+  // The preview controller's observer corrects its state with the estimated CoM and ZMP
+  // (the paper). On the simulated robot the released measurement-noise weights
+  // R0 = diag(0.1, 0.7) make that loop unstable (every kick fell in the weight shift: the
+  // measured ZMP lags the cart-table plan by ~0.2 s through the servo lag and the IMU filter,
+  // and the error integral winds up); R0 x 100 keeps the feedback and the robot standing.
+  double observer_measurement_noise_scale = 100.0;
+  bool zmp_feedback = true;             // false: the preview plan open loop
+  double foot_length_m = 0.085;         // ankle to the toe's kicking point (reference)
+  double ball_radius_m = 0.0325;
+};
+
+// What is shared: the model, the balancer, the preview gains, the learnt DMPs.
+struct KickEngineResources {
+  static std::shared_ptr<const KickEngineResources> Create(const robot_model::RobotModel& model,
+                                                           const KeyframeKick& keyframe,
+                                                           KickEngineParams params = {});
+  const robot_model::RobotModel* model = nullptr;
+  KickEngineParams params;
+  KeyframeKick keyframe;
+  std::unique_ptr<BezierChain> keyframe_curve;
+  std::shared_ptr<const PreviewGains> gains;
+  std::unique_ptr<WholeBodyBalancer> balancer;
+  std::unique_ptr<DmpModel> kick_dmp;        // imitates the key-frame kick-foot trajectory
+  std::unique_ptr<DmpModel> back_swing_dmp;  // no forcing term
+  ZmpEstimatorParams estimator;
+};
+
+struct KickRequest {
+  KickType type = KickType::kDmp;
+  robot_model::Side kick_leg = robot_model::Side::kLeft;
+  Eigen::Vector2d p_WBall = Eigen::Vector2d(0.16, 0.05);  // perceived ball position, W
+  // Kick speed along x (m/s); <= 0: the demonstration's end speed. Scaled by speed_fraction.
+  double kick_speed_m_s = 0.0;
+  double speed_fraction = 1.0;
+};
+
+// What the engine did, for traces (all in S).
+struct KickEngineTrace {
+  Eigen::Vector2d zmp_reference = Eigen::Vector2d::Zero();
+  Eigen::Vector2d zmp_estimate = Eigen::Vector2d::Zero();
+  Eigen::Vector3d com_target = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_estimate = Eigen::Vector3d::Zero();
+  Eigen::Vector3d kick_foot = Eigen::Vector3d::Zero();  // kick sole position in S
+  TorsoTilt torso_command;  // torso roll and pitch in S of the command (whole-body balance)
+};
+
+class KickEngine : public Controller {
+ public:
+  KickEngine(std::shared_ptr<const KickEngineResources> resources, const KickRequest& request);
+
+  Eigen::VectorXd Step(const ControllerInput& input) override;
+  bool Done() const override { return state_ == State::kDone; }
+  std::string Phase() const override;
+  const KickEngineTrace& trace() const { return trace_; }
+  // The DMP goal (K0 frame) and goal velocity chosen from the ball and the requested speed.
+  const Eigen::Vector3d& kick_goal() const { return goal_; }
+  const Eigen::Vector3d& kick_goal_velocity() const { return goal_velocity_; }
+
+ private:
+  enum class State { kStart, kSettle, kWeightShift, kKick, kBackSwing, kLower, kReturn, kDone };
+  void Start(const ControllerInput& input);
+  Eigen::Vector2d ZmpReference(double t) const;  // at time t since the start (S)
+  Eigen::Vector3d KickFootInK0();                // advances the kick-foot trajectory
+  void Enter(State state);
+
+  std::shared_ptr<const KickEngineResources> res_;
+  KickRequest request_;
+  robot_model::Side support_;
+  double mirror_ = 1.0;  // +1: left kick (support right, kick foot at +y)
+  State state_ = State::kStart;
+  int cycle_ = 0;             // cycles since the start (after settling)
+  int settle_cycles_ = 0;
+  int state_cycle_ = 0;       // cycles in the current state
+  ZmpEstimator estimator_;
+  std::unique_ptr<PreviewController2d> preview_;
+  Eigen::Vector3d p_SKickZero_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d goal_ = Eigen::Vector3d::Zero(), goal_velocity_ = Eigen::Vector3d::Zero();
+  Eigen::Vector2d zmp_start_ = Eigen::Vector2d::Zero(), zmp_target_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d zmp_middle_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d com_start_xy_ = Eigen::Vector2d::Zero();
+  double com_height_ = 0.262;
+  double kick_start_t_ = -1, return_start_t_ = -1;  // planned (s since the start)
+  DmpState dmp_;
+  Eigen::Vector3d foot_K0_ = Eigen::Vector3d::Zero(), foot_velocity_K0_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lower_from_ = Eigen::Vector3d::Zero();
+  int extra_cycles_done_ = 0;
+  Eigen::Vector3d com_target_ = Eigen::Vector3d::Zero();
+  bool has_X_ST_ = false;
+  Eigen::Isometry3d X_ST_ = Eigen::Isometry3d::Identity();
+  Eigen::VectorXd q_upper_, command_;
+  KickEngineTrace trace_;
+};
+
+}  // namespace kickbench::kickstack

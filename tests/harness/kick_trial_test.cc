@@ -1,0 +1,82 @@
+// The kick engine closed loop on the simulated robot, through the trial runner. Long
+// statistical runs (30 kicks per condition) are experiments, not tests: these are the
+// properties that hold for every kick.
+#include <gtest/gtest.h>
+
+#include "harness/trial.h"
+#include "kickstack/kick_engine.h"
+#include "robot_model/kinematics.h"
+#include "tests/robot_model/test_util.h"
+
+namespace kickbench::harness {
+namespace {
+
+using robot_model::testing::DefaultModel;
+
+std::shared_ptr<const kickstack::KickEngineResources> Resources() {
+  static const auto r = kickstack::KickEngineResources::Create(
+      DefaultModel(), kickstack::LoadKeyframeKick(kickstack::DefaultKeyframeKickPath()));
+  return r;
+}
+
+ControllerFactory Kick(kickstack::KickType type) {
+  return [type](const robot_model::RobotModel&, const TrialSpec&, const TrialContext& context) {
+    kickstack::KickRequest r;
+    r.type = type;
+    r.kick_leg = robot_model::Side::kLeft;
+    r.p_WBall = context.p_WBall_perceived;
+    return std::make_unique<kickstack::KickEngine>(Resources(), r);
+  };
+}
+
+TrialSpec LeftKickSpec(int index) {
+  TrialSpec s;
+  s.condition = "test_left";
+  s.index = index;
+  s.seed = TrialSeed(7, s.condition, index);
+  // The nominal ball: where the demonstrated kick ends (see apps/kick_condition.cc).
+  const auto X = robot_model::ComputeLinkPoses(DefaultModel(), DefaultModel().Pose("stand"));
+  const Eigen::Vector3d p_TL = robot_model::FramePose(DefaultModel(), X, DefaultModel().FrameIndex("LSole")).translation();
+  const Eigen::Vector3d end = Resources()->kick_dmp->demo_goal_position();
+  s.p_WBall = Eigen::Vector2d(p_TL.x() + end.x() + 0.085 + 0.0325, p_TL.y() + end.y());
+  return s;
+}
+
+TEST(KickTrial, DmpKickHitsTheBallWithTheKickFootWithoutFalling) {
+  const TrialOutcome o = RunTrial(DefaultModel(), LeftKickSpec(0), Kick(kickstack::KickType::kDmp));
+  std::printf("dmp kick: %s, distance %.2f m, angle %.1f deg, contact %s at %.2f s, %.2f m/s\n",
+              o.status.c_str(), o.distance, o.angle * 180 / M_PI, o.contact_link.c_str(),
+              o.contact_time, o.contact_link_speed);
+  EXPECT_EQ(o.status, "ok");
+  EXPECT_EQ(o.contact_link, "LFoot");
+  // This seed's ball lies 8 mm further than nominal and the foot grazes it during the fast
+  // lift (servo lag swings the foot forward), so the kick is weak: the statistics of 30
+  // kicks are an experiment (docs/kick_engine.md), here only that the ball went forward.
+  EXPECT_GT(o.distance, 0.2);
+  EXPECT_LT(std::abs(o.angle), 20 * M_PI / 180);
+  EXPECT_GT(o.motion_end_time, 0.0);
+}
+
+// The ball moves only through contact with the robot: with the foot-ball contact removed
+// the same kick leaves the ball where it was.
+TEST(KickTrial, WithoutFootBallContactTheBallStaysPut) {
+  TrialSpec spec = LeftKickSpec(0);
+  spec.world.ball_robot_contact = false;
+  const TrialOutcome o = RunTrial(DefaultModel(), spec, Kick(kickstack::KickType::kDmp));
+  EXPECT_EQ(o.status, "no_contact");
+  EXPECT_FALSE(o.fell);
+  EXPECT_LT(o.distance, 1e-6);
+}
+
+TEST(KickTrial, SerialAndTwoThreadsGiveIdenticalRows) {
+  const std::vector<TrialSpec> specs = {LeftKickSpec(1), LeftKickSpec(2)};
+  const auto serial = RunTrials(DefaultModel(), specs, Kick(kickstack::KickType::kKeyframe), 1);
+  const auto parallel = RunTrials(DefaultModel(), specs, Kick(kickstack::KickType::kKeyframe), 2);
+  for (size_t i = 0; i < specs.size(); ++i) {
+    EXPECT_EQ(TrialCsvRow(serial[i]), TrialCsvRow(parallel[i]));
+    EXPECT_EQ(serial[i].status, "ok");
+  }
+}
+
+}  // namespace
+}  // namespace kickbench::harness
