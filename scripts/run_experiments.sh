@@ -44,8 +44,27 @@ dmp_figures() {
   "$kb" dmp figures --out "$out" > "$out/log.txt"
 }
 
+# The motor experiments of the paper's Sect. 2 on the suspended simulated robot
+# (docs/motor_model.md): step responses, the response delay (Fig. 1), the PT2 model's error
+# on a walking-like motion (Tables 1 and 2, Fig. 2).
+motor_experiments() {
+  "$kb" motor record --out "$out/steps_robot0.csv" --seed 1 --robot-variant 0 > "$out/record.txt"
+  "$kb" motor fit "$out/steps_robot0.csv" --substeps 2 --skip 2 --out "$out/pt2_robot0.toml" \
+      > "$out/fit_robot0.txt"
+  "$kb" motor delay --out "$out/delay" --seed 1 > "$out/delay.txt"
+  # The same without encoder noise (quantisation only): the configured delays alone (all
+  # motors in each trial, 11 times faster).
+  "$kb" motor delay --out "$out/delay_noise_free" --seed 1 --no-noise --simultaneous \
+      > "$out/delay_noise_free.txt"
+  "$kb" motor evaluate --out "$out/evaluate" --seed 1 > "$out/evaluate.txt"
+  # Sensitivity: a more converged Bullet solver (50 iterations; default: WorldConfig's).
+  "$kb" motor evaluate --out "$out/evaluate_50_iterations" --seed 1 --solver-iterations 50 \
+      > "$out/evaluate_50_iterations.txt"
+}
+
 run_experiment foundation foundation
 if "$kb" dmp --help > /dev/null 2>&1; then run_experiment dmp_figures dmp_figures; fi
+if "$kb" motor delay --help > /dev/null 2>&1; then run_experiment motor motor_experiments; fi
 
 # The overview.
 report=results/.REPORT.md.partial
@@ -83,6 +102,39 @@ report=results/.REPORT.md.partial
     for png in results/dmp_figures/*.png; do
       [ -e "$png" ] && echo "![$(basename "$png" .png)](dmp_figures/$(basename "$png"))"
     done
+  fi
+  if [ -d results/motor ]; then
+    echo
+    echo "## Motor model (the paper's Sect. 2: Fig. 1, Tables 1 and 2, Fig. 2)"
+    echo
+    echo "All on the suspended simulated robot (torso held, legs hanging free); the simulated"
+    echo "servo plays the NAO motor. Details: docs/motor_model.md; data in results/motor/."
+    echo
+    echo "### Motor response delay (Fig. 1), encoder noise as configured"
+    echo
+    cat results/motor/delay/delay.md
+    echo
+    echo "![Fig. 1](motor/delay/fig1_delay_histogram.png)"
+    echo "![Fig. 1 zoom](motor/delay/fig1_delay_40ms.png)"
+    echo
+    echo "Without encoder noise (quantisation only; all 11 motors move in each trial):"
+    echo
+    sed -n '1,/^$/p' results/motor/delay_noise_free/delay.md
+    echo
+    echo "### PT2 model fit and evaluation (Tables 1 and 2, Fig. 2)"
+    echo
+    cat results/motor/evaluate/evaluation.md
+    echo
+    for png in results/motor/evaluate/*.png; do
+      [ -e "$png" ] && echo "![$(basename "$png" .png)](motor/evaluate/$(basename "$png"))"
+    done
+    echo
+    echo "Sensitivity: the same with 50 Bullet solver iterations (default: WorldConfig::solver_iterations),"
+    echo "Tables 1 and 2:"
+    echo
+    cat results/motor/evaluate_50_iterations/table1.md
+    echo
+    cat results/motor/evaluate_50_iterations/table2.md
   fi
 } > "$report"
 mv "$report" results/REPORT.md

@@ -120,7 +120,7 @@ TEST(RobotModelErrors, SidecarWrongType) {
 }
 
 TEST(RobotModelErrors, SidecarMissingKey) {
-  const std::string msg = LoadErrorAfterEdit("nao_v5.toml", R"(noise_sd_deg = 0.03)", "");
+  const std::string msg = LoadErrorAfterEdit("nao_v5.toml", R"(noise_sd_deg = 0.01)", "");
   EXPECT_THAT(msg, HasSubstr("missing key 'sensors.encoder.noise_sd_deg'"));
 }
 
