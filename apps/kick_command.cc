@@ -16,6 +16,7 @@
 #include "apps/output.h"
 #include "harness/trial.h"
 #include "robot_model/robot_model.h"
+#include "plotting/figure.h"
 #include "stats/kick_statistics.h"
 
 namespace kickbench::apps {
@@ -34,6 +35,31 @@ struct KickOptions {
   bool json = false;
   std::string robot;
 };
+
+// The ball's start and rest positions of every kick (the paper's Fig. 7), cm, W frame.
+void WriteRestPositionFigure(const std::string& name, const std::vector<harness::TrialOutcome>& outcomes,
+                             const std::string& dir) {
+  plotting::Figure f;
+  f.title = "ball rest positions, " + name + " (" + std::to_string(outcomes.size()) + " kicks)";
+  f.x_label = "lateral y [cm] (left +)";
+  f.y_label = "forward x [cm]";
+  f.x_column = "y_cm";
+  f.y_column = "x_cm";
+  f.equal_aspect = true;
+  f.x_range = std::array<double, 2>{-150.0, 150.0};
+  std::vector<double> sx, sy, rx, ry;
+  for (const auto& t : outcomes) {
+    sx.push_back(t.p_WBallStart.y() * 100);
+    sy.push_back(t.p_WBallStart.x() * 100);
+    rx.push_back(t.p_WBallRest.y() * 100);
+    ry.push_back(t.p_WBallRest.x() * 100);
+  }
+  plotting::Series& start = f.AddScatter("ball start", sx, sy);
+  start.point_type = 1;
+  start.color = "red";
+  f.AddScatter("rest position", rx, ry).color = "#1f77b4";
+  plotting::WriteFigure(f, std::filesystem::path(dir) / "rest_positions");
+}
 
 int RunKick(const KickOptions& o) {
   KickCondition condition;
@@ -71,6 +97,7 @@ int RunKick(const KickOptions& o) {
   nlohmann::json doc = {{"context", ContextBlock(o.threads, o.seed)}, {"conditions", {summary}}};
   WriteFileAtomically(out + "/trials.csv", csv);
   WriteFileAtomically(out + "/summary.json", doc.dump(2) + "\n");
+  WriteRestPositionFigure(condition.name, outcomes, out);
   if (o.trace) WriteKickTrace(model, setup, condition, specs.front(), out);
   if (o.json) {
     std::cout << doc.dump(2) << "\n";
