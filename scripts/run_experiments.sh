@@ -79,7 +79,7 @@ kick_table3() {
 kick_table4() {
   while read -r name offset fraction; do
     "$kb" kick --kick dmp --leg left --trials 30 --seed 1 --threads 2 --ball-offset-mm "$offset" \
-        --speed-fraction "$fraction" --out "$out/$name" | sed -n 2p | sed "s/^dmp_left /$name/" \
+        --speed-fraction "$fraction" --out "$out/$name" | sed -n 2p | sed "s/^dmp_left        /$(printf '%-16s' "$name")/" \
         >> "$out/table.txt"
   done <<'CONDITIONS'
 left_ball 0,65 1.0
