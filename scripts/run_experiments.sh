@@ -149,6 +149,12 @@ report=results/.REPORT.md.partial
   echo "(*) inconsistent with its own mean location: 496.93 cm forward at 5.62 deg mean deviation is about 5.0 m."
   echo "(**) inconsistent: H = 3.08 from a chi-square with e in [1, 2.03] degrees of freedom gives p = 0.079..0.22, not 0.000062."
   echo
+  echo "Ball rest positions (the paper's Fig. 7; red +: ball starts):"
+  echo
+  for d in results/table3/*/; do
+    [ -e "$d/rest_positions.png" ] && echo "![$(basename "$d")](table3/$(basename "$d")/rest_positions.png)"
+  done
+  echo
   echo "Trace of one DMP kick (trial 0, left): ZMP against its reference, and the robot at the key moments:"
   echo
   for png in zmp_x zmp_y robot_side robot_front; do
@@ -170,6 +176,10 @@ report=results/.REPORT.md.partial
   echo "| Royston H | 6.17 | 1.15 | 3.65 | 3.43 |"
   echo "| Royston p | 0.04 | 0.56 | 0.144 | 0.142 |"
   echo "| Normal | no | yes | yes | yes |"
+  echo
+  for d in results/table4/*/; do
+    [ -e "$d/rest_positions.png" ] && echo "![$(basename "$d")](table4/$(basename "$d")/rest_positions.png)"
+  done
   if [ -d results/dmp_figures ]; then
     echo
     echo "## DMP figures (the paper's Figs. 4 and 5)"
