@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libbullet-dev libeigen3-dev libboost-math-dev libtbb-dev
-  googletest libgtest-dev libbenchmark-dev
+  googletest libgtest-dev libgmock-dev libbenchmark-dev
   liburdfdom-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libceres-dev gnuplot-nox
 )
