@@ -111,7 +111,7 @@ TEST(FigureTest, MissingGnuplotIsReportedNotThrown) {
 }
 
 TEST(FigureTest, FailingGnuplotIsReported) {
-  if (!std::filesystem::exists("/bin/false")) GTEST_SKIP() << "no /bin/false";
+  ASSERT_TRUE(std::filesystem::exists("/bin/false")) << "no /bin/false";
   RenderOptions options;
   options.gnuplot = "/bin/false";
   const auto dir = TempDir("failing");
@@ -122,7 +122,7 @@ TEST(FigureTest, FailingGnuplotIsReported) {
 }
 
 TEST(FigureTest, RendersPngOfTheRequestedSizeWhenGnuplotExists) {
-  if (!FindGnuplot()) GTEST_SKIP() << "gnuplot is not on PATH";
+  ASSERT_TRUE(FindGnuplot()) << "gnuplot is not on PATH (scripts/install_deps.sh installs gnuplot-nox)";
   const auto dir = TempDir("render");
   Figure f = Example();
   f.width_px = 640;
@@ -152,7 +152,7 @@ TEST(FigureTest, RendersPngOfTheRequestedSizeWhenGnuplotExists) {
 }
 
 TEST(FigureTest, EmptyFigureStillRenders) {
-  if (!FindGnuplot()) GTEST_SKIP() << "gnuplot is not on PATH";
+  ASSERT_TRUE(FindGnuplot()) << "gnuplot is not on PATH (scripts/install_deps.sh installs gnuplot-nox)";
   const auto dir = TempDir("empty");
   Figure f;
   f.title = "nothing";
