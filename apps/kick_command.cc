@@ -78,7 +78,7 @@ int RunKick(const KickOptions& o) {
   if (o.threads < 0) throw std::invalid_argument("option --threads: expected >= 0, got " + std::to_string(o.threads));
   WarnIfNotRelease();
   const robot_model::RobotModel model =
-      robot_model::LoadRobotModel(o.robot.empty() ? robot_model::DefaultSidecarPath() : o.robot);
+      LoadRobotOption(o.robot);
   const std::string out = o.out.empty() ? "results/kick_" + condition.name : o.out;
   const KickSetup setup(model);
 

@@ -30,23 +30,12 @@ KickSetup::KickSetup(const robot_model::RobotModel& model)
       resources_(kickstack::KickEngineResources::Create(
           model, kickstack::LoadKeyframeKick(kickstack::DefaultKeyframeKickPath()))) {}
 
-Eigen::Vector2d KickSetup::NominalBall(robot_model::Side leg) const {
-  const auto X = robot_model::ComputeLinkPoses(model_, model_.Pose("stand"));
-  const auto& geometry = resources_->balancer->leg(leg);
-  const Eigen::Vector3d p_TKick = robot_model::FramePose(model_, X, geometry.sole_frame).translation();
-  const kickstack::KickEngineParams& p = resources_->params;
-  Eigen::Vector3d end = resources_->kick_dmp->demo_goal_position();
-  if (leg == robot_model::Side::kRight) end.y() = -end.y();
-  // Inverse of the engine's kick target: ball.x = goal.x + foot length + radius, ball.y = goal.y.
-  return Eigen::Vector2d(p_TKick.x() + end.x() + p.foot_length_m + p.ball_radius_m, p_TKick.y() + end.y());
-}
-
 harness::TrialSpec KickSetup::Spec(const KickCondition& c, uint64_t suite_seed, int index) const {
   harness::TrialSpec s;
   s.condition = c.name;
   s.index = index;
   s.seed = harness::TrialSeed(suite_seed, c.name, index);
-  s.p_WBall = NominalBall(c.leg) + c.ball_offset;
+  s.p_WBall = resources_->NominalBall(c.leg) + c.ball_offset;
   s.kick_direction = 0.0;
   s.perturbations = c.perturbations;
   return s;
@@ -146,7 +135,7 @@ struct TraceData {
   struct Moment {
     std::string name;
     double time = 0;
-    std::vector<Eigen::Vector3d> p_WLink;  // link origins
+    std::vector<Eigen::Isometry3d> X_WLink;  // link poses
     Eigen::Vector3d p_WBall = Eigen::Vector3d::Zero();
   };
   std::vector<double> t, ref_x, ref_y, est_x, est_y, cop_x, cop_y;
@@ -161,7 +150,7 @@ struct TraceData {
     Moment m;
     m.name = name;
     m.time = time;
-    for (const auto& X : world.LinkPosesFromBullet()) m.p_WLink.push_back(X.translation());
+    m.X_WLink = world.LinkPosesFromBullet();
     m.p_WBall = world.ball_state().p_WBall;
     moments.push_back(m);
   }
@@ -176,10 +165,8 @@ struct TraceData {
       // S: the support sole when the weight shift starts (the kick foot is the one that
       // is not under the ZMP target; take the sole nearer the estimate).
       const auto X = world.LinkPosesFromBullet();
-      const Eigen::Isometry3d L = X[model.frames()[model.FrameIndex("LSole")].link] *
-                                  model.frames()[model.FrameIndex("LSole")].X_LF;
-      const Eigen::Isometry3d R = X[model.frames()[model.FrameIndex("RSole")].link] *
-                                  model.frames()[model.FrameIndex("RSole")].X_LF;
+      const Eigen::Isometry3d L = robot_model::FramePose(model, X, model.FrameIndex("LSole"));
+      const Eigen::Isometry3d R = robot_model::FramePose(model, X, model.FrameIndex("RSole"));
       const bool left_kick = tr.kick_foot.y() > 0;  // kick foot to the left of the support
       X_SW = (left_kick ? R : L).inverse();
       have_frame = true;
@@ -198,7 +185,7 @@ struct TraceData {
       wind_up = Moment{};
       wind_up.name = "wind-up";
       wind_up.time = time;
-      for (const auto& X : world.LinkPosesFromBullet()) wind_up.p_WLink.push_back(X.translation());
+      wind_up.X_WLink = world.LinkPosesFromBullet();
       wind_up.p_WBall = world.ball_state().p_WBall;
     }
     if (!touched && world.last_cycle_contacts().ball_robot_link >= 0) {
@@ -213,20 +200,20 @@ struct TraceData {
 };
 
 // Stick figure of the robot: segments between each link's origin and its parent's, plus the
-// soles, in two coordinates (side view x-z, front view y-z), shifted by `offset` along the
+// frames (the soles), in two coordinates (side view x-z, front view y-z), shifted by `offset` along the
 // horizontal axis.
 void AddStickFigure(const robot_model::RobotModel& model, const TraceData::Moment& m, int h_axis,
                     double offset, const std::string& color, plotting::Figure* fig) {
   std::vector<double> xs, ys;
   for (const auto& joint : model.joints()) {
-    const Eigen::Vector3d& a = m.p_WLink[joint.parent_link];
-    const Eigen::Vector3d& b = m.p_WLink[joint.child_link];
+    const Eigen::Vector3d a = m.X_WLink[joint.parent_link].translation();
+    const Eigen::Vector3d b = m.X_WLink[joint.child_link].translation();
     xs.insert(xs.end(), {a[h_axis] + offset, b[h_axis] + offset, NAN});
     ys.insert(ys.end(), {a.z(), b.z(), NAN});
   }
-  for (const auto& frame : model.frames()) {
-    const Eigen::Vector3d& a = m.p_WLink[frame.link];
-    const Eigen::Vector3d b = a + frame.X_LF.translation();  // soles hang straight below
+  for (int f = 0; f < static_cast<int>(model.frames().size()); ++f) {
+    const Eigen::Vector3d a = m.X_WLink[model.frames()[f].link].translation();
+    const Eigen::Vector3d b = robot_model::FramePose(model, m.X_WLink, f).translation();
     xs.insert(xs.end(), {a[h_axis] + offset, b[h_axis] + offset, NAN});
     ys.insert(ys.end(), {a.z(), b.z(), NAN});
   }

@@ -32,9 +32,6 @@ robot_model::Side ParseLeg(const std::string& option, const std::string& value);
 class KickSetup {
  public:
   explicit KickSetup(const robot_model::RobotModel& model);
-  // The nominal ball position for a kick with `leg` (W): where the demonstrated kick-foot
-  // trajectory ends on it.
-  Eigen::Vector2d NominalBall(robot_model::Side leg) const;
   harness::TrialSpec Spec(const KickCondition& c, uint64_t suite_seed, int index) const;
   harness::ControllerFactory Factory(const KickCondition& c) const;
   const std::shared_ptr<const kickstack::KickEngineResources>& resources() const { return resources_; }

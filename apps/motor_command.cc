@@ -294,7 +294,7 @@ void AddSimulatedRobotOptions(CLI::App* app, SimulatedRobotOptions* o) {
 }
 
 robot_model::RobotModel LoadModel(const SimulatedRobotOptions& o) {
-  return robot_model::LoadRobotModel(o.robot.empty() ? robot_model::DefaultSidecarPath() : o.robot);
+  return LoadRobotOption(o.robot);
 }
 
 hn::RobotFamilyOptions Family(const SimulatedRobotOptions& o) {

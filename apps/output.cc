@@ -54,6 +54,10 @@ void WarnIfNotRelease() {
   }
 }
 
+robot_model::RobotModel LoadRobotOption(const std::string& sidecar_path) {
+  return robot_model::LoadRobotModel(sidecar_path.empty() ? robot_model::DefaultSidecarPath() : sidecar_path);
+}
+
 Eigen::Vector2d ParsePair(const std::string& option, const std::string& value) {
   std::istringstream in(value);
   double x, y;

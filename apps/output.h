@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "robot_model/robot_model.h"
+
 namespace kickbench::apps {
 
 // Writes `content` to `path` through a temporary file in the same directory and a rename, so
@@ -20,6 +22,10 @@ nlohmann::json ContextBlock(int threads, uint64_t seed);
 // Prints a loud warning on stderr when the binary is not a Release build (measurements
 // from Debug builds are meaningless).
 void WarnIfNotRelease();
+
+// The robot of a `--robot SIDECAR.toml` option: the given sidecar, or the default NAO V5
+// (robot_model::DefaultSidecarPath()) when the option is empty.
+robot_model::RobotModel LoadRobotOption(const std::string& sidecar_path);
 
 // Parses "x,y" (two numbers separated by a comma) for option `option`; throws
 // std::invalid_argument naming the option and the value.

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/command.h"
+#include "apps/output.h"
 #include "robot_model/kinematics.h"
 #include "robot_model/robot_model.h"
 
@@ -22,7 +23,7 @@ nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 int RunRobotInfo(const RobotInfoOptions& o) {
   const robot_model::RobotModel model =
-      robot_model::LoadRobotModel(o.robot.empty() ? robot_model::DefaultSidecarPath() : o.robot);
+      LoadRobotOption(o.robot);
   const Eigen::VectorXd q = model.Pose(o.pose);
   const auto X = robot_model::ComputeLinkPoses(model, q);
   const Eigen::Vector3d com = robot_model::ComputeCenterOfMass(model, X);

@@ -23,7 +23,7 @@ struct SimOptions {
   std::string ball_start_m = "0.5,0";
   bool sliding = false;
   bool no_noise = false;
-  double ball_deceleration_m_s2 = 0.3;
+  double ball_deceleration_m_s2 = harness::BallParams{}.rolling_deceleration;
   std::string trace;
   std::string robot;
   bool json = false;
@@ -44,7 +44,7 @@ int RunSim(const SimOptions& o) {
   }
   WarnIfNotRelease();
   const robot_model::RobotModel model =
-      robot_model::LoadRobotModel(o.robot.empty() ? robot_model::DefaultSidecarPath() : o.robot);
+      LoadRobotOption(o.robot);
   harness::StandingSimOptions so;
   so.duration = o.duration_s;
   so.seed = o.seed;

@@ -11,33 +11,38 @@
 #include <tbb/task_arena.h>
 
 #include "harness/random.h"
+#include "robot_model/leg_ik.h"
 
 namespace kickbench::harness {
 namespace {
 
-bool IsLegJoint(const std::string& name) {
-  for (const char* s : {"HipYawPitch", "HipRoll", "HipPitch", "KneePitch", "AnklePitch", "AnkleRoll"}) {
-    if (name.find(s) != std::string::npos) return true;
-  }
-  return false;
-}
+// Per joint: true for the 12 leg joints; and the two foot links (the AnkleRoll children).
+struct LegParts {
+  std::vector<bool> is_leg_joint;
+  std::vector<int> foot_links;
+};
 
-bool EndsWith(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+LegParts FindLegParts(const robot_model::RobotModel& model) {
+  LegParts parts;
+  parts.is_leg_joint.assign(model.num_joints(), false);
+  for (robot_model::Side side : {robot_model::Side::kLeft, robot_model::Side::kRight}) {
+    const robot_model::LegGeometry leg = robot_model::GetLegGeometry(model, side);
+    for (int j : leg.joint_index) parts.is_leg_joint[j] = true;
+    parts.foot_links.push_back(model.joints()[leg.joint_index[5]].child_link);
+  }
+  return parts;
 }
 
 // Bottom corners of the feet's collision boxes that touch the floor (within 5 mm), in W.
-std::vector<Eigen::Vector2d> SupportPoints(const robot_model::RobotModel& model,
+std::vector<Eigen::Vector2d> SupportPoints(const robot_model::RobotModel& model, const LegParts& legs,
                                            const std::vector<Eigen::Isometry3d>& X_WL) {
   std::vector<Eigen::Vector2d> points;
-  for (int i = 0; i < model.num_links(); ++i) {
-    if (!EndsWith(model.links()[i].name, "Foot")) continue;
+  for (int i : legs.foot_links) {
     for (const robot_model::CollisionShape& s : model.links()[i].collisions) {
       if (s.type != robot_model::CollisionShape::Type::kBox) continue;
-      for (int c = 0; c < 4; ++c) {
-        const Eigen::Vector3d corner((c & 1 ? 0.5 : -0.5) * s.box_size.x(),
-                                     (c & 2 ? 0.5 : -0.5) * s.box_size.y(), -0.5 * s.box_size.z());
-        const Eigen::Vector3d p = X_WL[i] * s.X_LS * corner;
+      const auto corners = robot_model::BoxCorners(s);
+      for (int c = 0; c < 4; ++c) {  // the bottom face
+        const Eigen::Vector3d p = X_WL[i] * s.X_LS * corners[c];
         if (p.z() < 0.005) points.push_back(p.head<2>());
       }
     }
@@ -94,6 +99,7 @@ uint64_t TrialSeed(uint64_t suite_seed, const std::string& condition, int index)
 TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spec,
                       const ControllerFactory& factory, const TrialObserver& observer) {
   const Perturbations& pert = spec.perturbations;
+  const LegParts legs = FindLegParts(model);
   Rng rng(DeriveSeed(spec.seed, "perturbations"));
   // Draw every perturbation in a fixed order, used or not, so that switching one off does
   // not change the others.
@@ -105,14 +111,14 @@ TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spe
     variation[j].gain_scale = std::max(0.2, 1.0 + rng.Gaussian(0.0, pert.actuator_gain_sd));
     variation[j].torque_scale = std::max(0.2, 1.0 + rng.Gaussian(0.0, pert.actuator_torque_sd));
     const bool worn = rng.Uniform() < pert.worn_joint_probability;
-    if (worn && IsLegJoint(model.joints()[j].name)) {
+    if (worn && legs.is_leg_joint[j]) {
       variation[j].delay_cycles = model.actuation().delay_cycles + 1;
     }
   }
   Eigen::VectorXd q0 = model.Pose(spec.initial_pose);
   for (int j = 0; j < model.num_joints(); ++j) {
     const double noise = rng.Gaussian(0.0, pert.initial_joint_sd);
-    if (IsLegJoint(model.joints()[j].name)) q0[j] += noise;
+    if (legs.is_leg_joint[j]) q0[j] += noise;
   }
   q0 = model.ClampToLimits(q0);
   const Eigen::Vector2d ball_offset(rng.Gaussian(0.0, pert.ball_placement_sd),
@@ -168,7 +174,7 @@ TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spe
     if (fallen && !out.fell) out.fell = true;
     if (!out.fell && contacts.floor_normal_force > 0) {
       out.max_zmp_excursion = std::max(
-          out.max_zmp_excursion, DistanceOutsideConvexHull(SupportPoints(model, X), contacts.p_WCop.head<2>()));
+          out.max_zmp_excursion, DistanceOutsideConvexHull(SupportPoints(model, legs, X), contacts.p_WCop.head<2>()));
     }
     X_prev = X;
 

@@ -13,6 +13,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include "robot_model/kinematics.h"
+#include "robot_model/leg_ik.h"
 
 namespace kickbench::harness {
 namespace {
@@ -202,6 +203,10 @@ void SimWorld::BuildRobot() {
 
   // Colliders: one compound per link, shapes placed in the link's Bullet (inertial) frame.
   const robot_model::ContactParams& contact = model_.contact();
+  std::vector<bool> is_foot(model_.num_links(), false);  // the AnkleRoll children
+  for (robot_model::Side side : {robot_model::Side::kLeft, robot_model::Side::kRight}) {
+    is_foot[model_.joints()[robot_model::GetLegGeometry(model_, side).joint_index[5]].child_link] = true;
+  }
   for (int i = 0; i < model_.num_links(); ++i) {
     const robot_model::Link& link = model_.links()[i];
     // Every link gets a collider: Bullet assigns a joint motor to the simulation island of its
@@ -234,8 +239,7 @@ void SimWorld::BuildRobot() {
     const int bullet_link = i == 0 ? -1 : link.parent_joint;
     auto collider = std::make_unique<btMultiBodyLinkCollider>(b.robot.get(), bullet_link);
     collider->setCollisionShape(compound.get());
-    const bool is_foot = link.name.size() >= 4 && link.name.compare(link.name.size() - 4, 4, "Foot") == 0;
-    collider->setFriction(is_foot ? contact.foot_friction : contact.link_friction);
+    collider->setFriction(is_foot[i] ? contact.foot_friction : contact.link_friction);
     collider->setRestitution(contact.restitution);
     collider->setRollingFriction(0.0);
     b.shapes.push_back(std::move(compound));
@@ -302,11 +306,8 @@ void SimWorld::PlaceRobotStanding(const Eigen::VectorXd& q_in, double yaw,
   for (int i = 0; i < model_.num_links(); ++i) {
     for (const robot_model::CollisionShape& s : model_.links()[i].collisions) {
       if (s.type != robot_model::CollisionShape::Type::kBox) continue;
-      for (int c = 0; c < 8; ++c) {
-        const Eigen::Vector3d corner((c & 1 ? 0.5 : -0.5) * s.box_size.x(),
-                                     (c & 2 ? 0.5 : -0.5) * s.box_size.y(),
-                                     (c & 4 ? 0.5 : -0.5) * s.box_size.z());
-        lowest = std::min(lowest, (X_TL[i] * s.X_LS * corner).z());
+      for (const Eigen::Vector3d& p_SCorner : robot_model::BoxCorners(s)) {
+        lowest = std::min(lowest, (X_TL[i] * s.X_LS * p_SCorner).z());
       }
     }
   }

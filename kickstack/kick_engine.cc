@@ -50,6 +50,15 @@ std::shared_ptr<const KickEngineResources> KickEngineResources::Create(
   return r;
 }
 
+Eigen::Vector2d KickEngineResources::NominalBall(Side leg) const {
+  const auto X = robot_model::ComputeLinkPoses(*model, model->Pose("stand"));
+  const Eigen::Vector3d p_TKick = robot_model::FramePose(*model, X, balancer->leg(leg).sole_frame).translation();
+  Eigen::Vector3d end = kick_dmp->demo_goal_position();
+  if (leg == Side::kRight) end.y() = -end.y();
+  return Eigen::Vector2d(p_TKick.x() + end.x() + params.foot_length_m + params.ball_radius_m,
+                         p_TKick.y() + end.y());
+}
+
 KickEngine::KickEngine(std::shared_ptr<const KickEngineResources> resources, const KickRequest& request)
     : res_(std::move(resources)),
       request_(request),
@@ -175,7 +184,6 @@ Eigen::VectorXd KickEngine::Step(const ControllerInput& input) {
         go = t >= keyframe_shift_s;
       }
       if (go) {
-        kick_start_t_ = t;
         if (dmp_kick) {
           DmpRequest r;
           r.start_position = foot_K0_;

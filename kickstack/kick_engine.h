@@ -90,6 +90,11 @@ struct KickEngineResources {
   std::unique_ptr<DmpModel> kick_dmp;        // imitates the key-frame kick-foot trajectory
   std::unique_ptr<DmpModel> back_swing_dmp;  // no forcing term
   ZmpEstimatorParams estimator;
+
+  // The nominal ball position (frame W, the robot standing in the "stand" pose with its torso
+  // above the origin) for a kick with `leg`: where the demonstrated kick-foot trajectory ends
+  // on it, by inverting the kick target (ball.x = goal.x + foot length + radius, ball.y = goal.y).
+  Eigen::Vector2d NominalBall(robot_model::Side leg) const;
 };
 
 struct KickRequest {
@@ -146,7 +151,7 @@ class KickEngine : public Controller {
   Eigen::Vector2d zmp_middle_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d com_start_xy_ = Eigen::Vector2d::Zero();
   double com_height_ = 0.262;
-  double kick_start_t_ = -1, return_start_t_ = -1;  // planned (s since the start)
+  double return_start_t_ = -1;  // planned (s since the start)
   DmpState dmp_;
   Eigen::Vector3d foot_K0_ = Eigen::Vector3d::Zero(), foot_velocity_K0_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d lower_from_ = Eigen::Vector3d::Zero();

@@ -176,6 +176,17 @@ ActuatorParams ReadActuatorType(TableReader t, const std::string& type) {
 
 }  // namespace
 
+std::array<Eigen::Vector3d, 8> BoxCorners(const CollisionShape& box) {
+  std::array<Eigen::Vector3d, 8> corners;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d corner((c & 1 ? 0.5 : -0.5) * box.box_size.x(),
+                                 (c & 2 ? 0.5 : -0.5) * box.box_size.y(),
+                                 (c & 4 ? 0.5 : -0.5) * box.box_size.z());
+    corners[c] = corner;
+  }
+  return corners;
+}
+
 double EncoderParams::resolution() const { return 2.0 * M_PI / std::ldexp(1.0, bits); }
 
 RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Joint> joints,

@@ -12,6 +12,7 @@
 // the child link's frame. Units: SI (m, kg, kg m^2, rad, N m, rad/s).
 #pragma once
 
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
@@ -31,6 +32,10 @@ struct CollisionShape {
   double radius = 0.0;                                      // m, spheres and cylinders
   double length = 0.0;                                      // m, cylinders
 };
+
+// The 8 corners of a box shape in the shape's own frame (corner c: bit 0 -> +x, bit 1 -> +y,
+// bit 2 -> +z half; corners 0-3 are the bottom face). In the link frame: box.X_LS * corner.
+std::array<Eigen::Vector3d, 8> BoxCorners(const CollisionShape& box);
 
 struct Link {
   std::string name;

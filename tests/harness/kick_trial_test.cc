@@ -5,7 +5,6 @@
 
 #include "harness/trial.h"
 #include "kickstack/kick_engine.h"
-#include "robot_model/kinematics.h"
 #include "tests/robot_model/test_util.h"
 
 namespace kickbench::harness {
@@ -34,11 +33,7 @@ TrialSpec LeftKickSpec(int index) {
   s.condition = "test_left";
   s.index = index;
   s.seed = TrialSeed(7, s.condition, index);
-  // The nominal ball: where the demonstrated kick ends (see apps/kick_condition.cc).
-  const auto X = robot_model::ComputeLinkPoses(DefaultModel(), DefaultModel().Pose("stand"));
-  const Eigen::Vector3d p_TL = robot_model::FramePose(DefaultModel(), X, DefaultModel().FrameIndex("LSole")).translation();
-  const Eigen::Vector3d end = Resources()->kick_dmp->demo_goal_position();
-  s.p_WBall = Eigen::Vector2d(p_TL.x() + end.x() + 0.085 + 0.0325, p_TL.y() + end.y());
+  s.p_WBall = Resources()->NominalBall(robot_model::Side::kLeft);
   return s;
 }
 
