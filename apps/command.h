@@ -47,5 +47,6 @@ void RegisterStatsCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterDmpCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterMotorCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterKickCommand(CLI::App& app, CommandRegistry& registry);
+void RegisterRunCommand(CLI::App& app, CommandRegistry& registry);
 
 }  // namespace kickbench::apps

@@ -36,31 +36,6 @@ struct KickOptions {
   std::string robot;
 };
 
-// The ball's start and rest positions of every kick (the paper's Fig. 7), cm, W frame.
-void WriteRestPositionFigure(const std::string& name, const std::vector<harness::TrialOutcome>& outcomes,
-                             const std::string& dir) {
-  plotting::Figure f;
-  f.title = "ball rest positions, " + name + " (" + std::to_string(outcomes.size()) + " kicks)";
-  f.x_label = "lateral y [cm] (left +)";
-  f.y_label = "forward x [cm]";
-  f.x_column = "y_cm";
-  f.y_column = "x_cm";
-  f.equal_aspect = true;
-  f.x_range = std::array<double, 2>{-150.0, 150.0};
-  std::vector<double> sx, sy, rx, ry;
-  for (const auto& t : outcomes) {
-    sx.push_back(t.p_WBallStart.y() * 100);
-    sy.push_back(t.p_WBallStart.x() * 100);
-    rx.push_back(t.p_WBallRest.y() * 100);
-    ry.push_back(t.p_WBallRest.x() * 100);
-  }
-  plotting::Series& start = f.AddScatter("ball start", sx, sy);
-  start.point_type = 1;
-  start.color = "red";
-  f.AddScatter("rest position", rx, ry).color = "#1f77b4";
-  plotting::WriteFigure(f, std::filesystem::path(dir) / "rest_positions");
-}
-
 int RunKick(const KickOptions& o) {
   KickCondition condition;
   condition.kick = ParseKickType("--kick", o.kick);
@@ -82,23 +57,16 @@ int RunKick(const KickOptions& o) {
   const std::string out = o.out.empty() ? "results/kick_" + condition.name : o.out;
   const KickSetup setup(model);
 
-  std::vector<harness::TrialSpec> specs;
-  for (int i = 0; i < o.trials; ++i) specs.push_back(setup.Spec(condition, o.seed, i));
   const bool tty = ::isatty(2);
   const auto progress = [&](int done) {
     if (tty) std::fprintf(stderr, "\r%s: %d/%d kicks", condition.name.c_str(), done, o.trials);
   };
-  const auto outcomes = harness::RunTrials(model, specs, setup.Factory(condition), o.threads, progress);
+  const auto outcomes = RunCondition(model, setup, condition, o.trials, o.seed, o.threads, progress);
   if (tty) std::fprintf(stderr, "\n");
-
-  std::string csv = harness::TrialsCsvHeader();
-  for (const auto& t : outcomes) csv += harness::TrialCsvRow(t);
-  const nlohmann::json summary = SummarizeCondition(condition, outcomes);
-  nlohmann::json doc = {{"context", ContextBlock(o.threads, o.seed)}, {"conditions", {summary}}};
-  WriteFileAtomically(out + "/trials.csv", csv);
-  WriteFileAtomically(out + "/summary.json", doc.dump(2) + "\n");
-  WriteRestPositionFigure(condition.name, outcomes, out);
-  if (o.trace) WriteKickTrace(model, setup, condition, specs.front(), out);
+  const nlohmann::json context = ContextBlock(o.threads, o.seed);
+  const nlohmann::json summary = WriteConditionResults(out, condition, outcomes, context);
+  const nlohmann::json doc = {{"context", context}, {"conditions", {summary}}};
+  if (o.trace) WriteKickTrace(model, setup, condition, setup.Spec(condition, o.seed, 0), out);
   if (o.json) {
     std::cout << doc.dump(2) << "\n";
   } else {

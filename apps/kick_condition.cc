@@ -56,6 +56,31 @@ harness::ControllerFactory KickSetup::Factory(const KickCondition& c) const {
 
 namespace {
 
+// The ball's start and rest positions of every kick (the paper's Fig. 7), cm, W frame.
+void WriteRestPositionFigure(const std::string& name, const std::vector<harness::TrialOutcome>& outcomes,
+                             const std::string& dir) {
+  plotting::Figure f;
+  f.title = "ball rest positions, " + name + " (" + std::to_string(outcomes.size()) + " kicks)";
+  f.x_label = "lateral y [cm] (left +)";
+  f.y_label = "forward x [cm]";
+  f.x_column = "y_cm";
+  f.y_column = "x_cm";
+  f.equal_aspect = true;
+  f.x_range = std::array<double, 2>{-150.0, 150.0};
+  std::vector<double> sx, sy, rx, ry;
+  for (const auto& t : outcomes) {
+    sx.push_back(t.p_WBallStart.y() * 100);
+    sy.push_back(t.p_WBallStart.x() * 100);
+    rx.push_back(t.p_WBallRest.y() * 100);
+    ry.push_back(t.p_WBallRest.x() * 100);
+  }
+  plotting::Series& start = f.AddScatter("ball start", sx, sy);
+  start.point_type = 1;
+  start.color = "red";
+  f.AddScatter("rest position", rx, ry).color = "#1f77b4";
+  plotting::WriteFigure(f, std::filesystem::path(dir) / "rest_positions");
+}
+
 nlohmann::json Summary(const stats::SampleSummary& s, double scale = 1.0) {
   return {{"mean", s.mean * scale}, {"sd", s.sd * scale},
           {"ci95_low", s.ci_low * scale}, {"ci95_high", s.ci_high * scale}};
@@ -110,6 +135,27 @@ nlohmann::json SummarizeCondition(const KickCondition& c, const std::vector<harn
     }
   }
   return j;
+}
+
+std::vector<harness::TrialOutcome> RunCondition(const robot_model::RobotModel& model, const KickSetup& setup,
+                                                const KickCondition& c, int trials, uint64_t suite_seed,
+                                                int threads, const std::function<void(int done)>& progress) {
+  std::vector<harness::TrialSpec> specs;
+  for (int i = 0; i < trials; ++i) specs.push_back(setup.Spec(c, suite_seed, i));
+  return harness::RunTrials(model, specs, setup.Factory(c), threads, progress);
+}
+
+nlohmann::json WriteConditionResults(const std::string& dir, const KickCondition& c,
+                                     const std::vector<harness::TrialOutcome>& outcomes,
+                                     const nlohmann::json& context) {
+  std::string csv = harness::TrialsCsvHeader();
+  for (const auto& t : outcomes) csv += harness::TrialCsvRow(t);
+  const nlohmann::json summary = SummarizeCondition(c, outcomes);
+  const nlohmann::json doc = {{"context", context}, {"conditions", {summary}}};
+  WriteFileAtomically(dir + "/trials.csv", csv);
+  WriteFileAtomically(dir + "/summary.json", doc.dump(2) + "\n");
+  WriteRestPositionFigure(c.name, outcomes, dir);
+  return summary;
 }
 
 void PrintConditionTable(const std::vector<nlohmann::json>& summaries) {

@@ -3,6 +3,7 @@
 // trace of one trial.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,6 +41,20 @@ class KickSetup {
   const robot_model::RobotModel& model_;
   std::shared_ptr<const kickstack::KickEngineResources> resources_;
 };
+
+// Runs `trials` kicks of `c` (trial seeds from `suite_seed`) on `threads` threads (0: all
+// cores); `progress(done)` is called after each kick. Results in trial order, independent of
+// the thread count.
+std::vector<harness::TrialOutcome> RunCondition(const robot_model::RobotModel& model, const KickSetup& setup,
+                                                const KickCondition& c, int trials, uint64_t suite_seed,
+                                                int threads, const std::function<void(int done)>& progress = {});
+
+// Writes the results of one condition into `dir`: trials.csv, summary.json ({context,
+// conditions: [summary]}) and rest_positions.png (the paper's Fig. 7), each atomically.
+// Returns the summary.
+nlohmann::json WriteConditionResults(const std::string& dir, const KickCondition& c,
+                                     const std::vector<harness::TrialOutcome>& outcomes,
+                                     const nlohmann::json& context);
 
 // The paper's columns and dispersion for one condition's outcomes (all kicks; falls counted).
 nlohmann::json SummarizeCondition(const KickCondition& c, const std::vector<harness::TrialOutcome>& outcomes);

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   RegisterRobotCommand(app, registry);
   RegisterSimCommand(app, registry);
   RegisterKickCommand(app, registry);
+  RegisterRunCommand(app, registry);
   RegisterStatsCommand(app, registry);
   RegisterMotorCommand(app, registry);
   RegisterDmpCommand(app, registry);

@@ -105,11 +105,11 @@ TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spe
   // not change the others.
   WorldConfig config = spec.world;
   config.sensor_noise = pert.sensor_noise;
-  config.ball.rolling_deceleration *= std::max(0.0, 1.0 + rng.Gaussian(0.0, pert.rolling_deceleration_sd));
+  config.ball.rolling_deceleration *= std::max(0.0, 1.0 + pert.rolling_deceleration.Sample(rng));
   std::vector<JointVariation> variation(model.num_joints());
   for (int j = 0; j < model.num_joints(); ++j) {
-    variation[j].gain_scale = std::max(0.2, 1.0 + rng.Gaussian(0.0, pert.actuator_gain_sd));
-    variation[j].torque_scale = std::max(0.2, 1.0 + rng.Gaussian(0.0, pert.actuator_torque_sd));
+    variation[j].gain_scale = std::max(0.2, 1.0 + pert.actuator_gain.Sample(rng));
+    variation[j].torque_scale = std::max(0.2, 1.0 + pert.actuator_torque.Sample(rng));
     const bool worn = rng.Uniform() < pert.worn_joint_probability;
     if (worn && legs.is_leg_joint[j]) {
       variation[j].delay_cycles = model.actuation().delay_cycles + 1;
@@ -117,14 +117,15 @@ TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spe
   }
   Eigen::VectorXd q0 = model.Pose(spec.initial_pose);
   for (int j = 0; j < model.num_joints(); ++j) {
-    const double noise = rng.Gaussian(0.0, pert.initial_joint_sd);
+    const double noise = pert.initial_joint.Sample(rng);
     if (legs.is_leg_joint[j]) q0[j] += noise;
   }
   q0 = model.ClampToLimits(q0);
-  const Eigen::Vector2d ball_offset(rng.Gaussian(0.0, pert.ball_placement_sd),
-                                    rng.Gaussian(0.0, pert.ball_placement_sd));
-  const Eigen::Vector2d perception(rng.Gaussian(0.0, pert.ball_perception_sd),
-                                   rng.Gaussian(0.0, pert.ball_perception_sd));
+  // y before x: the order of the first release (kept so that its results stay reproducible).
+  const double ball_offset_y = pert.ball_placement.Sample(rng);
+  const Eigen::Vector2d ball_offset(pert.ball_placement.Sample(rng), ball_offset_y);
+  const double perception_y = pert.ball_perception.Sample(rng);
+  const Eigen::Vector2d perception(pert.ball_perception.Sample(rng), perception_y);
 
   TrialOutcome out;
   out.condition = spec.condition;

@@ -18,21 +18,22 @@
 
 #include <Eigen/Core>
 
+#include "harness/distribution.h"
 #include "harness/world.h"
 #include "kickstack/controller.h"
 #include "robot_model/robot_model.h"
 
 namespace kickbench::harness {
 
-// Per-trial Monte Carlo perturbations (standard deviations; 0 switches one off). Defaults
-// are documented in docs/harness.md.
+// Per-trial Monte Carlo perturbations, each a distribution (harness/distribution.h); a
+// Gaussian with sd = 0 switches one off. Defaults are documented in docs/kick_engine.md.
 struct Perturbations {
-  double ball_placement_sd = 0.005;       // m, per axis, where the ball really lies
-  double ball_perception_sd = 0.005;      // m, per axis, where the robot believes it lies
-  double initial_joint_sd = 0.5 * M_PI / 180;  // rad, leg joints of the initial pose
-  double actuator_gain_sd = 0.05;         // relative, per joint (robot-to-robot variation)
-  double actuator_torque_sd = 0.05;       // relative, per joint
-  double rolling_deceleration_sd = 0.10;  // relative, per trial
+  Distribution ball_placement = Distribution::Gaussian(0.005);   // m, per axis, where the ball really lies
+  Distribution ball_perception = Distribution::Gaussian(0.005);  // m, per axis, where the robot believes it lies
+  Distribution initial_joint = Distribution::Gaussian(0.5 * M_PI / 180);  // rad, leg joints of the initial pose
+  Distribution actuator_gain = Distribution::Gaussian(0.05);     // relative deviation, per joint (robot-to-robot)
+  Distribution actuator_torque = Distribution::Gaussian(0.05);   // relative deviation, per joint
+  Distribution rolling_deceleration = Distribution::Gaussian(0.10);  // relative deviation, per trial
   double worn_joint_probability = 0.0;    // chance that a leg joint responds after 40 ms
   bool sensor_noise = true;
 };

@@ -4,6 +4,8 @@
 # temporary directory that is renamed into place only when complete, so an interrupted run
 # never leaves partial results looking complete; rerunning starts that experiment afresh.
 # Usage: scripts/run_experiments.sh [BUILD_DIR]   (default build)
+# The experiment suites (experiments/*.toml) are run by `kickbench run`, which keeps an
+# interrupted suite's finished conditions and resumes there (docs/suites.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -62,36 +64,16 @@ motor_experiments() {
       > "$out/evaluate_50_iterations.txt"
 }
 
-# The paper's Table 3 (the reference kick and its DMP imitation, left and right) and Table 4
-# (the DMP kick generalised: ball 65 mm left, 80 mm forward, 3/4 and 1/2 kick speed), 30 kicks
-# per condition on 2 threads (docs/kick_engine.md).
-kick_table3() {
-  for leg in left right; do
-    for kick in keyframe dmp; do
-      "$kb" kick --kick "$kick" --leg "$leg" --trials 30 --seed 1 --threads 2 \
-          --out "$out/${kick}_$leg" | sed -n 2p >> "$out/table.txt"
-    done
-  done
-  "$kb" kick --kick dmp --leg left --trials 30 --seed 1 --threads 2 --trace --out "$out/trace_dmp_left" \
-      > /dev/null
-}
-
-kick_table4() {
-  while read -r name offset fraction; do
-    "$kb" kick --kick dmp --leg left --trials 30 --seed 1 --threads 2 --ball-offset-mm "$offset" \
-        --speed-fraction "$fraction" --out "$out/$name" | sed -n 2p | sed "s/^dmp_left        /$(printf '%-16s' "$name")/" \
-        >> "$out/table.txt"
-  done <<'CONDITIONS'
-left_ball 0,65 1.0
-forward_ball 80,0 1.0
-speed_3_4 0,0 0.75
-speed_1_2 0,0 0.5
-CONDITIONS
-}
-
 run_experiment foundation foundation
-run_experiment table3 kick_table3
-run_experiment table4 kick_table4
+# Every experiment suite (experiments/*.toml: the paper's Tables 3 and 4, 30 kicks per
+# condition): `kickbench run` stages its results and resumes an interrupted run itself.
+suites=()
+for suite in experiments/*.toml; do
+  name=$(basename "$suite" .toml)
+  echo "== suite $name"
+  "$kb" run "$suite" --out "results/$name" --threads 0
+  suites+=("$name")
+done
 if "$kb" dmp --help > /dev/null 2>&1; then run_experiment dmp_figures dmp_figures; fi
 if "$kb" motor delay --help > /dev/null 2>&1; then run_experiment motor motor_experiments; fi
 
@@ -124,61 +106,11 @@ report=results/.REPORT.md.partial
     printf '%-22s %s\n' "$(basename "$f" .txt)" "$(grep '^ball:' "$f")"
   done
   echo '```'
-  header="condition        kicks falls    dist_m angle_deg        location_cm        H         p normal"
-  echo
-  echo "## The paper's Table 3: the reference kick and its DMP imitation"
-  echo
-  echo "Ours (30 kicks each, seed 1; location = mean rest position relative to the ball start, cm, (lateral, forward)):"
-  echo
-  echo '```'
-  echo "$header"
-  cat results/table3/table.txt
-  echo '```'
-  echo
-  echo "The paper's (real NAO; \"B-Human\" = the reference kick):"
-  echo
-  echo "| | B-Human left | Imitated left | B-Human right | Imitated right |"
-  echo "|---|---|---|---|---|"
-  echo "| Avg. distance | 5.3 m (*) | 4.3 m | 4.61 m | 3.6 m |"
-  echo "| Avg. angular deviation | 5.62 deg | 8.06 deg | 9.69 deg | 7.48 deg |"
-  echo "| Avg. ball location (cm) | (-2.53, 496.93) | (-1.63, 430.03) | (7.52, 453.53) | (4.41, 361.56) |"
-  echo "| Royston H | 4.48 | 0.407 | 1.62 | 3.08 (**) |"
-  echo "| Royston p | 0.106 | 0.812 | 0.43 | 0.000062 (**) |"
-  echo "| Normal | yes | yes | yes | no |"
-  echo
-  echo "(*) inconsistent with its own mean location: 496.93 cm forward at 5.62 deg mean deviation is about 5.0 m."
-  echo "(**) inconsistent: H = 3.08 from a chi-square with e in [1, 2.03] degrees of freedom gives p = 0.079..0.22, not 0.000062."
-  echo
-  echo "Ball rest positions (the paper's Fig. 7; red +: ball starts):"
-  echo
-  for d in results/table3/*/; do
-    [ -e "$d/rest_positions.png" ] && echo "![$(basename "$d")](table3/$(basename "$d")/rest_positions.png)"
-  done
-  echo
-  echo "Trace of one DMP kick (trial 0, left): ZMP against its reference, and the robot at the key moments:"
-  echo
-  for png in zmp_x zmp_y robot_side robot_front; do
-    [ -e "results/table3/trace_dmp_left/$png.png" ] && echo "![$png](table3/trace_dmp_left/$png.png)"
-  done
-  echo
-  echo "## The paper's Table 4: the DMP kick generalised (left leg)"
-  echo
-  echo '```'
-  echo "$header"
-  cat results/table4/table.txt
-  echo '```'
-  echo
-  echo "| | Left ball | Forward ball | 3/4 speed | 1/2 speed |"
-  echo "|---|---|---|---|---|"
-  echo "| Avg. distance | 1.31 m | 3.29 m | 2.4 m | 1.83 m |"
-  echo "| Avg. angular deviation | 5.91 deg | 4.98 deg | 5.83 deg | 4.73 deg |"
-  echo "| Avg. ball location (cm) | (12.63, 130.93) | (22.87, 328.0) | (5.44, 239.16) | (2.96, 182.90) |"
-  echo "| Royston H | 6.17 | 1.15 | 3.65 | 3.43 |"
-  echo "| Royston p | 0.04 | 0.56 | 0.144 | 0.142 |"
-  echo "| Normal | no | yes | yes | yes |"
-  echo
-  for d in results/table4/*/; do
-    [ -e "$d/rest_positions.png" ] && echo "![$(basename "$d")](table4/$(basename "$d")/rest_positions.png)"
+  # The suites' tables (our rows beside the paper's), with their figure links made
+  # relative to results/.
+  for name in "${suites[@]}"; do
+    echo
+    sed -E "s#\]\(([^)/][^):]*\.png)\)#](${name}/\1)#g" "results/$name/table.md"
   done
   if [ -d results/dmp_figures ]; then
     echo

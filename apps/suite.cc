@@ -1,0 +1,238 @@
+#include "apps/suite.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "harness/random.h"
+#include "robot_model/toml_reader.h"
+
+namespace kickbench::apps {
+namespace {
+
+using robot_model::TomlTableReader;
+
+// A distribution written as { gaussian = { sd = .., mean = .. } } or { uniform = { min = ..,
+// max = .. } }, in the key's unit; `to_si` converts to the SI value.
+harness::Distribution ReadDistribution(const TomlTableReader& parent, const std::string& key,
+                                       double (*to_si)(double)) {
+  const std::string expected = "{ gaussian = { sd = .. } } or { uniform = { min = .., max = .. } }";
+  if (!parent.Node(key).is_table()) parent.Fail(key, expected);
+  const TomlTableReader d = parent.Table(key);
+  if (d.table().size() != 1) parent.Fail(key, expected);
+  if (d.Has("gaussian")) {
+    const TomlTableReader g = d.Table("gaussian");
+    g.RejectUnknown({"mean", "sd"});
+    const double sd = g.Number("sd");
+    if (!(sd >= 0)) g.Fail("sd", "a number >= 0");
+    const double mean = g.Has("mean") ? g.Number("mean") : 0.0;
+    return harness::Distribution::Gaussian(to_si(sd), to_si(mean));
+  }
+  if (d.Has("uniform")) {
+    const TomlTableReader u = d.Table("uniform");
+    u.RejectUnknown({"min", "max"});
+    const double min = u.Number("min");
+    const double max = u.Number("max");
+    if (!(max >= min)) u.Fail("max", "a number >= min (" + std::to_string(min) + ")");
+    return harness::Distribution::Uniform(to_si(min), to_si(max));
+  }
+  parent.Fail(key, expected);
+}
+
+// Condition settings as read from [defaults] or one [[conditions]] entry: absent keys stay
+// empty and are filled from the defaults, then from the built-in values.
+struct Settings {
+  std::optional<kickstack::KickType> kick;
+  std::optional<robot_model::Side> leg;
+  std::optional<Eigen::Vector2d> ball_offset;  // m
+  std::optional<double> speed_fraction;
+  std::optional<bool> trace;
+  std::map<std::string, harness::Distribution> distributions;  // by suite key
+  std::optional<double> worn_joint_probability;
+  std::optional<bool> sensor_noise;
+};
+
+const std::set<std::string> kSettingKeys = {"kick", "leg", "ball_offset_mm", "speed_fraction", "trace",
+                                            "perturbations"};
+
+// Suite key -> conversion to SI of the distribution-valued perturbations. Written as the
+// built-in defaults are (0.005 m, 0.5 * M_PI / 180 rad), so that a suite stating the defaults
+// runs bit for bit the trials of `kickbench kick`.
+using ToSi = double (*)(double);
+const std::map<std::string, ToSi>& DistributionKeys() {
+  static const ToSi mm = [](double v) { return v / 1000; };
+  static const ToSi deg = [](double v) { return v * M_PI / 180; };
+  static const ToSi one = [](double v) { return v; };
+  static const std::map<std::string, ToSi> keys = {
+      {"ball_placement_mm", mm}, {"ball_perception_mm", mm}, {"initial_joint_deg", deg},
+      {"actuator_gain", one},    {"actuator_torque", one},   {"rolling_deceleration", one}};
+  return keys;
+}
+
+Settings ReadSettings(const TomlTableReader& t) {
+  Settings s;
+  if (t.Has("kick")) s.kick = t.Choice("kick", {"keyframe", "dmp"}) == "dmp" ? kickstack::KickType::kDmp
+                                                                             : kickstack::KickType::kKeyframe;
+  if (t.Has("leg")) s.leg = t.Choice("leg", {"left", "right"}) == "left" ? robot_model::Side::kLeft
+                                                                       : robot_model::Side::kRight;
+  if (t.Has("ball_offset_mm")) {
+    const std::vector<double> v = t.Numbers("ball_offset_mm", 2);
+    if (std::fabs(v[0]) > 500 || std::fabs(v[1]) > 500) t.Fail("ball_offset_mm", "[x, y] within +-500 mm");
+    s.ball_offset = Eigen::Vector2d(v[0], v[1]) * 1e-3;
+  }
+  if (t.Has("speed_fraction")) {
+    s.speed_fraction = t.Number("speed_fraction");
+    if (!(*s.speed_fraction > 0 && *s.speed_fraction <= 2)) t.Fail("speed_fraction", "a number in (0, 2]");
+  }
+  if (t.Has("trace")) s.trace = t.Boolean("trace");
+  if (t.Has("perturbations")) {
+    const TomlTableReader p = t.Table("perturbations");
+    std::set<std::string> allowed = {"worn_joint_probability", "sensor_noise"};
+    for (const auto& [key, to_si] : DistributionKeys()) {
+      allowed.insert(key);
+      if (p.Has(key)) s.distributions[key] = ReadDistribution(p, key, to_si);
+    }
+    p.RejectUnknown(allowed);
+    if (p.Has("worn_joint_probability")) s.worn_joint_probability = p.NumberInRange("worn_joint_probability", 0, 1);
+    if (p.Has("sensor_noise")) s.sensor_noise = p.Boolean("sensor_noise");
+  }
+  return s;
+}
+
+template <typename T>
+T Pick(const std::optional<T>& own, const std::optional<T>& fallback, const T& builtin) {
+  return own ? *own : fallback ? *fallback : builtin;
+}
+
+harness::Perturbations ResolvePerturbations(const Settings& own, const Settings& defaults) {
+  harness::Perturbations p;  // the built-in defaults
+  const std::map<std::string, harness::Distribution*> fields = {
+      {"ball_placement_mm", &p.ball_placement},   {"ball_perception_mm", &p.ball_perception},
+      {"initial_joint_deg", &p.initial_joint},    {"actuator_gain", &p.actuator_gain},
+      {"actuator_torque", &p.actuator_torque},    {"rolling_deceleration", &p.rolling_deceleration}};
+  for (const auto& [key, field] : fields) {
+    if (auto it = own.distributions.find(key); it != own.distributions.end()) {
+      *field = it->second;
+    } else if (auto d = defaults.distributions.find(key); d != defaults.distributions.end()) {
+      *field = d->second;
+    }
+  }
+  p.worn_joint_probability = Pick(own.worn_joint_probability, defaults.worn_joint_probability,
+                                  p.worn_joint_probability);
+  p.sensor_noise = Pick(own.sensor_noise, defaults.sensor_noise, p.sensor_noise);
+  return p;
+}
+
+ReferenceValues ReadReference(const TomlTableReader& r) {
+  r.RejectUnknown({"avg_distance_m", "avg_angular_deviation_deg", "avg_ball_location_cm", "royston_h",
+                   "royston_p", "normal"});
+  ReferenceValues v;
+  if (r.Has("avg_distance_m")) v.avg_distance_m = r.NumberInRange("avg_distance_m", 0, 1e3);
+  if (r.Has("avg_angular_deviation_deg")) {
+    v.avg_angular_deviation_deg = r.NumberInRange("avg_angular_deviation_deg", 0, 180);
+  }
+  if (r.Has("avg_ball_location_cm")) {
+    const std::vector<double> l = r.Numbers("avg_ball_location_cm", 2);
+    v.avg_ball_location_cm = Eigen::Vector2d(l[0], l[1]);
+  }
+  if (r.Has("royston_h")) v.royston_h = r.NumberInRange("royston_h", 0, 1e9);
+  if (r.Has("royston_p")) v.royston_p = r.NumberInRange("royston_p", 0, 1);
+  if (r.Has("normal")) v.normal = r.Boolean("normal");
+  return v;
+}
+
+void CheckName(const TomlTableReader& t, const std::string& key, const std::string& value) {
+  static const std::regex kName("[A-Za-z0-9_-]{1,64}");
+  if (!std::regex_match(value, kName)) {
+    t.Fail(key, "a name of 1-64 letters, digits, '_' or '-' (it names a directory)");
+  }
+}
+
+}  // namespace
+
+Suite ParseSuite(const std::string& text, const std::string& source) {
+  const toml::table root = robot_model::ParseTomlText(text, source);
+  const TomlTableReader top(source, root);
+  top.RejectUnknown({"suite", "defaults", "conditions", "comparisons"});
+
+  Suite suite;
+  suite.path = source;
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx",
+                static_cast<unsigned long long>(harness::DeriveSeed(0, std::string_view(text))));
+  suite.hash = hash;
+
+  const TomlTableReader head = top.Table("suite");
+  head.RejectUnknown({"name", "title", "trials", "seed", "reference"});
+  suite.name = head.String("name");
+  CheckName(head, "name", suite.name);
+  suite.title = head.Has("title") ? head.String("title") : suite.name;
+  suite.reference = head.Has("reference") ? head.String("reference") : "";
+  suite.trials = static_cast<int>(head.Integer("trials", 1, 100000));
+  suite.seed = static_cast<uint64_t>(head.Integer("seed", 0, INT64_MAX));
+
+  Settings defaults;
+  if (top.Has("defaults")) {
+    const TomlTableReader d = top.Table("defaults");
+    d.RejectUnknown(kSettingKeys);
+    defaults = ReadSettings(d);
+  }
+
+  std::set<std::string> names;
+  for (const TomlTableReader& c : top.Tables("conditions")) {
+    std::set<std::string> allowed = kSettingKeys;
+    allowed.insert({"name", "label", "reference"});
+    c.RejectUnknown(allowed);
+    SuiteCondition sc;
+    sc.condition.name = c.String("name");
+    CheckName(c, "name", sc.condition.name);
+    if (!names.insert(sc.condition.name).second) c.Fail("name", "a name not used by another condition");
+    sc.label = c.Has("label") ? c.String("label") : sc.condition.name;
+    const Settings own = ReadSettings(c);
+    if (!own.kick && !defaults.kick) c.Fail("kick", "\"keyframe\" or \"dmp\" (here or in [defaults])");
+    if (!own.leg && !defaults.leg) c.Fail("leg", "\"left\" or \"right\" (here or in [defaults])");
+    sc.condition.kick = Pick(own.kick, defaults.kick, kickstack::KickType::kDmp);
+    sc.condition.leg = Pick(own.leg, defaults.leg, robot_model::Side::kLeft);
+    sc.condition.ball_offset = Pick(own.ball_offset, defaults.ball_offset, Eigen::Vector2d::Zero().eval());
+    sc.condition.speed_fraction = Pick(own.speed_fraction, defaults.speed_fraction, 1.0);
+    sc.condition.perturbations = ResolvePerturbations(own, defaults);
+    sc.trace = Pick(own.trace, defaults.trace, false);
+    if (c.Has("reference")) sc.reference = ReadReference(c.Table("reference"));
+    suite.conditions.push_back(sc);
+  }
+  if (suite.conditions.empty()) top.Fail("conditions", "at least one [[conditions]] entry");
+
+  if (top.Has("comparisons")) {
+    for (const TomlTableReader& c : top.Tables("comparisons")) {
+      c.RejectUnknown({"less", "greater", "metric", "alpha"});
+      SuiteComparison cmp;
+      cmp.less = c.String("less");
+      cmp.greater = c.String("greater");
+      for (const std::string& key : {std::string("less"), std::string("greater")}) {
+        if (!names.count(key == "less" ? cmp.less : cmp.greater)) c.Fail(key, "the name of a condition of this suite");
+      }
+      if (c.Has("metric")) cmp.metric = c.Choice("metric", {"distance_m", "angle_deg"});
+      if (c.Has("alpha")) {
+        cmp.alpha = c.Number("alpha");
+        if (!(cmp.alpha > 0 && cmp.alpha < 1)) c.Fail("alpha", "a number in (0, 1)");
+      }
+      suite.comparisons.push_back(cmp);
+    }
+  }
+  return suite;
+}
+
+Suite LoadSuite(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument("suite " + path + ": cannot read the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseSuite(text.str(), path);
+}
+
+}  // namespace kickbench::apps

@@ -1,0 +1,150 @@
+#include "robot_model/toml_reader.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace kickbench::robot_model {
+
+toml::table ParseTomlText(const std::string& text, const std::string& source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw std::invalid_argument(source + ":" + std::to_string(e.source().begin.line) +
+                                ": invalid TOML: " + std::string(e.description()));
+  }
+}
+
+std::string DescribeTomlNode(const toml::node& node) {
+  std::ostringstream out;
+  if (node.is_table()) return "a table";
+  if (node.is_array()) {
+    out << "an array " << *node.as_array();
+    return out.str();
+  }
+  out << node.type() << " ";
+  node.visit([&out](auto&& v) { out << v; });
+  return out.str();
+}
+
+TomlTableReader::TomlTableReader(std::string source, const toml::table& table, std::string path)
+    : source_(std::move(source)), table_(&table), path_(std::move(path)) {}
+
+std::string TomlTableReader::Dotted(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+std::string TomlTableReader::Where(const toml::node* node) const {
+  const auto line = node != nullptr ? node->source().begin.line : table_->source().begin.line;
+  return line > 0 ? source_ + ":" + std::to_string(line) : source_;
+}
+
+void TomlTableReader::Fail(const std::string& key, const std::string& expected) const {
+  const toml::node* node = table_->get(key);
+  throw std::invalid_argument(Where(node) + ": key '" + Dotted(key) + "': expected " + expected + ", got " +
+                              (node != nullptr ? DescribeTomlNode(*node) : std::string("nothing (missing)")));
+}
+
+const toml::node& TomlTableReader::Node(const std::string& key) const {
+  const toml::node* node = table_->get(key);
+  if (node == nullptr) {
+    throw std::invalid_argument(Where(nullptr) + ": missing key '" + Dotted(key) + "'");
+  }
+  return *node;
+}
+
+double TomlTableReader::Number(const std::string& key) const {
+  const toml::node& node = Node(key);
+  if (!node.is_floating_point() && !node.is_integer()) Fail(key, "a number");
+  const double v = node.value<double>().value();
+  if (!std::isfinite(v)) Fail(key, "a finite number");
+  return v;
+}
+
+double TomlTableReader::NumberInRange(const std::string& key, double min, double max) const {
+  const double v = Number(key);
+  if (!(v >= min && v <= max)) {
+    std::ostringstream range;
+    range << "a number in [" << min << ", " << max << "]";
+    Fail(key, range.str());
+  }
+  return v;
+}
+
+int64_t TomlTableReader::Integer(const std::string& key, int64_t min, int64_t max) const {
+  const toml::node& node = Node(key);
+  const std::string expected = "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  if (!node.is_integer()) Fail(key, expected);
+  const int64_t v = node.value<int64_t>().value();
+  if (v < min || v > max) Fail(key, expected);
+  return v;
+}
+
+bool TomlTableReader::Boolean(const std::string& key) const {
+  const toml::node& node = Node(key);
+  if (!node.is_boolean()) Fail(key, "true or false");
+  return node.value<bool>().value();
+}
+
+std::string TomlTableReader::String(const std::string& key) const {
+  const toml::node& node = Node(key);
+  if (!node.is_string()) Fail(key, "a string");
+  return node.value<std::string>().value();
+}
+
+std::string TomlTableReader::Choice(const std::string& key, const std::vector<std::string>& choices) const {
+  std::string expected;
+  for (size_t i = 0; i < choices.size(); ++i) {
+    expected += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + ("\"" + choices[i] + "\"");
+  }
+  const toml::node& node = Node(key);
+  if (!node.is_string()) Fail(key, expected);
+  const std::string v = node.value<std::string>().value();
+  for (const auto& c : choices) {
+    if (v == c) return v;
+  }
+  Fail(key, expected);
+}
+
+std::vector<double> TomlTableReader::Numbers(const std::string& key, size_t n) const {
+  const std::string expected = "an array of " + std::to_string(n) + " numbers";
+  const toml::array* arr = Node(key).as_array();
+  if (arr == nullptr || arr->size() != n) Fail(key, expected);
+  std::vector<double> v;
+  for (const toml::node& x : *arr) {
+    if (!x.is_floating_point() && !x.is_integer()) Fail(key, expected);
+    v.push_back(x.value<double>().value());
+    if (!std::isfinite(v.back())) Fail(key, expected);
+  }
+  return v;
+}
+
+TomlTableReader TomlTableReader::Table(const std::string& key) const {
+  const toml::node& node = Node(key);
+  if (!node.is_table()) Fail(key, "a table");
+  return TomlTableReader(source_, *node.as_table(), Dotted(key));
+}
+
+std::vector<TomlTableReader> TomlTableReader::Tables(const std::string& key) const {
+  const toml::node& node = Node(key);
+  const toml::array* arr = node.as_array();
+  if (arr == nullptr || !arr->is_array_of_tables()) Fail(key, "an array of tables ([[" + Dotted(key) + "]])");
+  std::vector<TomlTableReader> out;
+  for (size_t i = 0; i < arr->size(); ++i) {
+    out.emplace_back(source_, *(*arr)[i].as_table(), Dotted(key) + "[" + std::to_string(i) + "]");
+  }
+  return out;
+}
+
+void TomlTableReader::RejectUnknown(const std::set<std::string>& allowed) const {
+  for (const auto& [k, node] : *table_) {
+    const std::string key(k.str());
+    if (allowed.count(key)) continue;
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    throw std::invalid_argument(Where(&node) + ": unknown key '" + Dotted(key) + "' (expected one of " + list +
+                                ")");
+  }
+}
+
+}  // namespace kickbench::robot_model

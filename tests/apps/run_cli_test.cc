@@ -1,0 +1,206 @@
+// `kickbench run SUITE.toml`: suite validation (one-line errors, nothing written), the
+// paper's suites, identical trials to `kickbench kick`, and an interrupted run that resumes
+// to byte-identical results.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/apps/cli_test_util.h"
+
+extern char** environ;
+
+namespace kickbench::apps {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::ReadAll;
+using testing::RunResult;
+
+const char* kSuiteHead = R"([suite]
+name = "small"
+trials = 2
+seed = 5
+)";
+
+// Two conditions of two kicks; the first carries the paper's two inconsistent reference
+// values, the second is compared with the first.
+const char* kSmallSuite = R"([suite]
+name = "small"
+trials = 2
+seed = 5
+
+[defaults]
+leg = "left"
+
+[[conditions]]
+name = "first"
+kick = "keyframe"
+reference = { avg_distance_m = 5.3, avg_angular_deviation_deg = 5.62, avg_ball_location_cm = [-2.53, 496.93], royston_h = 3.08, royston_p = 0.000062 }
+
+[[conditions]]
+name = "second"
+kick = "keyframe"
+leg = "right"
+
+[[comparisons]]
+less = "second"
+greater = "first"
+)";
+
+class RunCliTest : public testing::CliTest {
+ protected:
+  // The directories a run into `out` may create: none may exist after a rejected suite.
+  void ExpectNothingWritten(const fs::path& out) {
+    EXPECT_FALSE(fs::exists(out)) << out;
+    EXPECT_FALSE(fs::exists(out.parent_path() / ("." + out.filename().string() + ".partial"))) << out;
+  }
+};
+
+TEST_F(RunCliTest, RejectsBadSuitesWithOneLineAndWritesNothing) {
+  struct Case {
+    std::string text;
+    std::vector<std::string> fragments;  // file, key, expected, received
+  };
+  const std::string condition = "[[conditions]]\nname = \"a\"\nkick = \"dmp\"\nleg = \"left\"\n";
+  const std::vector<Case> cases = {
+      {std::string(kSuiteHead) + "speed = 2\n" + condition,
+       {"unknown key 'suite.speed'", "expected one of name, reference, seed, title, trials"}},
+      {"[suite]\nname = \"small\"\ntrials = \"30\"\nseed = 5\n" + condition,
+       {":3: key 'suite.trials'", "expected an integer in [1, 100000]", "got string '30'"}},
+      {"[suite]\nname = \"small\"\ntrials = -3\nseed = 5\n" + condition,
+       {":3: key 'suite.trials'", "expected an integer in [1, 100000]", "got integer -3"}},
+      {std::string(kSuiteHead) + "[[conditions]]\nname = \"a\"\nkick = \"side\"\nleg = \"left\"\n",
+       {"key 'conditions[0].kick'", "expected \"keyframe\" or \"dmp\"", "got string 'side'"}},
+      {std::string(kSuiteHead) + condition + "[conditions.perturbations]\nball_placement_mm = { gaussian = { sd = -1 } }\n",
+       {"key 'conditions[0].perturbations.ball_placement_mm.gaussian.sd'", "expected a number >= 0", "got integer -1"}},
+      {std::string(kSuiteHead) + "[[conditions]]\nname = \"a\"\nkick = \"dmp\"\n",
+       {"key 'conditions[0].leg'", "expected \"left\" or \"right\"", "got nothing (missing)"}},
+      {std::string(kSuiteHead), {"missing key 'conditions'"}},
+  };
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const std::string suite = Write("bad" + std::to_string(i) + ".toml", cases[i].text);
+    const fs::path out = dir_ / ("out" + std::to_string(i));
+    std::vector<std::string> fragments = cases[i].fragments;
+    fragments.push_back(suite);  // the file is named
+    ExpectInputError("run '" + suite + "' --out '" + out.string() + "'", fragments);
+    ExpectNothingWritten(out);
+  }
+}
+
+TEST_F(RunCliTest, ThePapersSuitesAreValid) {
+  for (const char* name : {"table3", "table4"}) {
+    const RunResult r = Run(std::string("run " KICKBENCH_SOURCE_DIR "/experiments/") + name + ".toml --dry-run");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_THAT(r.out, HasSubstr(std::string("suite ") + name));
+    EXPECT_THAT(r.out, HasSubstr("30 kicks per condition, seed 1"));
+  }
+}
+
+// A suite that states the built-in perturbations runs exactly the trials of `kickbench kick`.
+TEST_F(RunCliTest, MatchesTheKickCommand) {
+  const std::string suite = Write("one.toml", std::string(kSuiteHead) + R"(
+[defaults.perturbations]
+ball_placement_mm = { gaussian = { sd = 5.0 } }
+ball_perception_mm = { gaussian = { sd = 5.0 } }
+initial_joint_deg = { gaussian = { sd = 0.5 } }
+actuator_gain = { gaussian = { sd = 0.05 } }
+actuator_torque = { gaussian = { sd = 0.05 } }
+rolling_deceleration = { gaussian = { sd = 0.10 } }
+worn_joint_probability = 0.0
+sensor_noise = true
+[[conditions]]
+name = "keyframe_left"
+kick = "keyframe"
+leg = "left"
+)");
+  ASSERT_EQ(Run("run '" + suite + "' --threads 2 --out '" + (dir_ / "suite").string() + "'").exit_code, 0);
+  ASSERT_EQ(Run("kick --kick keyframe --leg left --trials 2 --seed 5 --threads 2 --out '" +
+                (dir_ / "kick").string() + "'").exit_code, 0);
+  const std::string a = ReadAll(dir_ / "suite" / "trials.csv");
+  EXPECT_EQ(a.find("keyframe_left,0,"), a.find('\n') + 1);
+  EXPECT_EQ(a, ReadAll(dir_ / "kick" / "trials.csv"));
+}
+
+TEST_F(RunCliTest, InterruptedRunResumesToIdenticalResults) {
+  const std::string suite = Write("small.toml", kSmallSuite);
+  const fs::path whole = dir_ / "whole", resumed = dir_ / "resumed";
+  const RunResult first = Run("run '" + suite + "' --threads 2 --out '" + whole.string() + "'");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+
+  // Start the same suite, kill it (SIGKILL: no cleanup) once its first condition is done.
+  const std::string binary = testing::Binary(), out = resumed.string();
+  std::vector<std::string> args = {binary, "run", suite, "--threads", "2", "--out", out};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  const fs::path staging = dir_ / ".resumed.partial";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(staging / "first" / ".complete") && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it could be interrupted";
+  EXPECT_FALSE(fs::exists(resumed)) << "an unfinished run must not look complete";
+  ASSERT_TRUE(fs::exists(staging / "first" / "trials.csv"));
+
+  const RunResult again = Run("run '" + suite + "' --threads 1 --out '" + out + "'");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_THAT(again.err, HasSubstr("first: done in an earlier run, kept"));
+  EXPECT_FALSE(fs::exists(staging));
+  for (const fs::path& f : {fs::path("trials.csv"), fs::path("table.md"), fs::path("first/trials.csv"),
+                           fs::path("second/trials.csv")}) {
+    const std::string a = ReadAll(whole / f);
+    EXPECT_FALSE(a.empty()) << f;
+    EXPECT_EQ(a, ReadAll(resumed / f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(resumed / "first" / ".complete"));
+
+  // What the suite's files say: both conditions, the reference's two inconsistencies, the
+  // comparison.
+  const std::string table = ReadAll(whole / "table.md");
+  EXPECT_THAT(table, HasSubstr("does not fit its own average location"));
+  EXPECT_THAT(table, HasSubstr("cannot both hold"));
+  EXPECT_THAT(table, HasSubstr("mean distance: second < first"));
+  EXPECT_THAT(table, HasSubstr("![second](second/rest_positions.png)"));
+  EXPECT_TRUE(fs::exists(whole / "second" / "rest_positions.png"));
+  const auto summary = nlohmann::json::parse(ReadAll(whole / "summary.json"));
+  EXPECT_EQ(summary["conditions"].size(), 2u);
+  EXPECT_EQ(summary["context"]["suite"]["name"], "small");
+  ASSERT_EQ(summary["comparisons"].size(), 1u);
+  EXPECT_GE(summary["comparisons"][0]["p_value"].get<double>(), 0.0);
+}
+
+// Left-overs of a run of another suite (or binary) are discarded, not mixed in.
+TEST_F(RunCliTest, ChangedSuiteStartsAfresh) {
+  const std::string suite = Write("one.toml", std::string(kSuiteHead).replace(
+      std::string(kSuiteHead).find("trials = 2"), 10, "trials = 1") +
+      "[[conditions]]\nname = \"a\"\nkick = \"keyframe\"\nleg = \"left\"\n");
+  const fs::path staging = dir_ / ".out.partial";
+  fs::create_directories(staging / "a");
+  Write(".out.partial/manifest.json", "{\"suite_hash\": \"0000000000000000\"}\n");
+  Write(".out.partial/a/trials.csv", "stale\n");
+  Write(".out.partial/a/.complete", "");
+  const RunResult r = Run("run '" + suite + "' --out '" + (dir_ / "out").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("discarding the unfinished run"));
+  EXPECT_THAT(ReadAll(dir_ / "out" / "trials.csv"), HasSubstr("a,0,"));
+  EXPECT_THAT(ReadAll(dir_ / "out" / "a" / "trials.csv"), ::testing::Not(HasSubstr("stale")));
+}
+
+}  // namespace
+}  // namespace kickbench::apps
