@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -15,6 +16,8 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
+#include <Eigen/Sparse>
+#include <Eigen/SparseLU>
 #include <gtest/gtest.h>
 
 #include "kickstack/preview_controller.h"
@@ -270,9 +273,11 @@ struct TrackingResult {
 };
 
 // Closed loop: measure the plant (c, p), step the controller, apply its u to the plant.
+// with_preview = false: the controller knows only the present reference, its preview is
+// filled with r(k) (as if the reference held from now on).
 template <typename Reference>
 TrackingResult RunOnExactCartTable(const PreviewControllerParams& params, Reference ref,
-                                   int num_cycles) {
+                                   int num_cycles, bool with_preview = true) {
   PreviewController controller(Gains(params));
   controller.Reset(0.0, 0.0, 0.0);
   ExactCartTable plant;
@@ -283,7 +288,9 @@ TrackingResult RunOnExactCartTable(const PreviewControllerParams& params, Refere
     result.com_m.push_back(plant.c);
     result.zmp_m.push_back(plant.p);
     result.ref_m.push_back(ref(k));
-    for (int j = 0; j < params.num_previews; ++j) preview[j] = ref(k + 1 + j);
+    for (int j = 0; j < params.num_previews; ++j) {
+      preview[j] = with_preview ? ref(k + 1 + j) : ref(k);
+    }
     const CartTableTarget target = controller.Step(plant.c, plant.p, preview);
     plant.Step(target.zmp_rate_mps, params.dt_s);
   }
@@ -315,6 +322,8 @@ constexpr int kShiftCycle = 100;     // the reference changes at t = 1 s
 constexpr int kPostShiftCycles = 400;  // evaluated for 4 s after it
 
 TEST(PreviewControllerTest, StepOfTheZmpReferenceOnTheExactCartTable) {
+  // Window "after the step": from the step (t = 1 s) for 4 s, the step response's settling
+  // horizon (the error is below 0.5 mm from 0.5 s after the step on, below 0.01 mm at 4 s).
   const PreviewControllerParams params;  // simulated robot, R = 0.1
   const auto step = [](int k) { return k >= kShiftCycle ? kShift_m : 0.0; };
   const TrackingResult r = RunOnExactCartTable(params, step, kShiftCycle + kPostShiftCycles);
@@ -328,19 +337,186 @@ TEST(PreviewControllerTest, StepOfTheZmpReferenceOnTheExactCartTable) {
   for (int k = kShiftCycle; k < end; ++k) {
     max_error = std::max(max_error, std::abs(r.zmp_m[k] - r.ref_m[k]));
   }
+  const TrackingResult blind =
+      RunOnExactCartTable(params, step, kShiftCycle + kPostShiftCycles, /*with_preview=*/false);
+  const double rms_blind = RmsError(blind, kShiftCycle, end);
+  double overshoot_blind = 0.0;
+  for (double p : blind.zmp_m) overshoot_blind = std::max(overshoot_blind, p - kShift_m);
   std::printf("50 mm step, R = 0.1: ZMP at the step %.2f mm; RMS error over the 4 s after the "
               "step %.3f mm (from 0.5 s after it: %.3f mm), max %.2f mm; steady-state %.4f mm; "
-              "CoM moved 1 mm %.2f s before the step\n",
+              "CoM moved 1 mm %.2f s before the step; without preview: RMS %.2f mm, ZMP "
+              "overshoot %.1f mm\n",
               r.zmp_m[kShiftCycle] * 1e3, rms * 1e3, rms_settled * 1e3, max_error * 1e3,
-              steady * 1e3, lead_s);
+              steady * 1e3, lead_s, rms_blind * 1e3, overshoot_blind * 1e3);
   EXPECT_LT(std::abs(steady), 0.1e-3);
   EXPECT_GE(lead_s, 0.2);  // preview: the CoM leaves before the reference changes
-  // A step cannot be followed by a ZMP whose rate is penalised: the optimal preview puts the
-  // transition around the step (the ZMP is about half-way when the step arrives), so the 2 mm
-  // RMS target is out of reach for a pure step with the released weights (see the weight-shift
-  // test for the engine's actual reference). Regression bound on the measured 3.2 mm:
+  // The preview is what makes the step trackable: without it the ZMP must first run the wrong
+  // way after the step and overshoots.
+  EXPECT_GT(rms_blind, 5.0 * rms);
+  // The 2 mm RMS target is out of reach for a pure step with the released weights: even the
+  // optimum of the controller's cost with unlimited preview has 2.88 mm (next test). The
+  // controller's 3.25 mm (exact plant, 50 previews) is asserted as a regression bound.
   EXPECT_LT(rms, 3.5e-3);
   EXPECT_LT(rms_settled, 0.5e-3);
+}
+
+// The optimum of the controller's cost, computed directly: the 4-state augmented system is
+// Katayama's (1985) incremental form, so the controller minimises
+//   J = sum_k Qe (p(k) - r(k))^2 + Qx (p(k) - p(k-1))^2 + R (u(k) - u(k-1))^2
+// on its Euler model (u = p'). The problem over a long horizon with the whole reference known,
+// ending at rest on the reference (the CoM must stay bounded: without this the unstable CoM
+// mode, which the cost does not see, would be free), is an equality-constrained least-squares
+// problem in (u(0..K-1), x(1..K)); solved by its sparse KKT system.
+struct DirectOptimum {
+  std::vector<double> zmp_m;  // p(0..K)
+  double cost = 0.0;
+};
+
+DirectOptimum SolveStepTrackingDirectly(const PreviewControllerParams& params,
+                                        const std::function<double(int)>& ref, int num_cycles,
+                                        double final_zmp_m) {
+  const int K = num_cycles;
+  const CartTableSystem s = MakeCartTableSystem(params);
+  const int nu = K, n = nu + 3 * K;
+  const auto U = [](int k) { return k; };
+  const auto X = [&](int k, int i) { return nu + 3 * (k - 1) + i; };  // x(k), k = 1..K
+  std::vector<Eigen::Triplet<double>> t;
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
+  // weight * (sum_i a_i z_i - target)^2 into the normal equations.
+  const auto add_square = [&](std::vector<std::pair<int, double>> row, double target,
+                              double weight) {
+    for (const auto& [i, a] : row) {
+      for (const auto& [j, b] : row) t.emplace_back(i, j, weight * a * b);
+      g(i) += weight * a * target;
+    }
+  };
+  for (int k = 1; k <= K; ++k) {
+    add_square({{X(k, 2), 1.0}}, ref(k), params.qe);
+    if (k >= 2) {
+      add_square({{X(k, 2), 1.0}, {X(k - 1, 2), -1.0}}, 0.0, params.qx);
+    } else {
+      add_square({{X(k, 2), 1.0}}, 0.0, params.qx);  // p(0) = 0
+    }
+  }
+  for (int k = 0; k < K; ++k) {
+    if (k >= 1) {
+      add_square({{U(k), 1.0}, {U(k - 1), -1.0}}, 0.0, params.r);
+    } else {
+      add_square({{U(k), 1.0}}, 0.0, params.r);  // u(-1) = 0
+    }
+  }
+  // Constraints: x(k+1) = A0 x(k) + b0 u(k) from x(0) = 0; rest at the end.
+  int m = 0;
+  std::vector<double> f;
+  const auto constraint = [&](std::vector<std::pair<int, double>> row, double value) {
+    for (const auto& [i, a] : row) {
+      t.emplace_back(n + m, i, a);
+      t.emplace_back(i, n + m, a);
+    }
+    f.push_back(value);
+    ++m;
+  };
+  for (int k = 0; k < K; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      std::vector<std::pair<int, double>> row{{X(k + 1, i), 1.0}};
+      if (k >= 1) {
+        for (int j = 0; j < 3; ++j) {
+          if (s.a0(i, j) != 0.0) row.push_back({X(k, j), -s.a0(i, j)});
+        }
+      }
+      if (s.b0(i) != 0.0) row.push_back({U(k), -s.b0(i)});
+      constraint(row, 0.0);
+    }
+  }
+  constraint({{X(K, 0), 1.0}}, final_zmp_m);
+  constraint({{X(K, 1), 1.0}}, 0.0);
+  constraint({{X(K, 2), 1.0}}, final_zmp_m);
+  constraint({{U(K - 1), 1.0}}, 0.0);
+  Eigen::SparseMatrix<double> kkt(n + m, n + m);
+  kkt.setFromTriplets(t.begin(), t.end());
+  Eigen::VectorXd rhs(n + m);
+  rhs << g, Eigen::Map<const Eigen::VectorXd>(f.data(), m);
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  lu.compute(kkt);
+  const Eigen::VectorXd z = lu.solve(rhs);
+  DirectOptimum out;
+  out.zmp_m.assign(K + 1, 0.0);
+  for (int k = 1; k <= K; ++k) out.zmp_m[k] = z(X(k, 2));
+  std::vector<double> u(K);
+  for (int k = 0; k < K; ++k) u[k] = z(U(k));
+  out.cost = 0.0;
+  for (int k = 1; k <= K; ++k) {
+    out.cost += params.qe * std::pow(out.zmp_m[k] - ref(k), 2) +
+                params.qx * std::pow(out.zmp_m[k] - out.zmp_m[k - 1], 2);
+  }
+  for (int k = 0; k < K; ++k) out.cost += params.r * std::pow(u[k] - (k ? u[k - 1] : 0.0), 2);
+  return out;
+}
+
+TEST(PreviewControllerTest, StepResponseIsTheOptimumOfTheControllersCost) {
+  // On the controller's own (ideal, Euler) cart-table model: with a preview long enough to see
+  // the step from the start, the controller's response equals the direct optimum: the gains
+  // are the standard (Katayama) preview gains and the preview, integrator and time indices
+  // are used correctly. With the released 50 previews (0.5 s) the optimum's transition,
+  // which starts earlier, is cut: the cost is 14 % higher, the RMS error 8 % (R = 0.1).
+  const int step_cycle = 300, cycles = step_cycle + 500;
+  const auto step = [&](int k) { return k >= step_cycle ? kShift_m : 0.0; };
+  const auto rms_after = [&](const std::vector<double>& zmp) {
+    double sum = 0.0;
+    for (int k = step_cycle; k < step_cycle + 400; ++k) sum += std::pow(zmp[k] - step(k), 2);
+    return std::sqrt(sum / 400.0);
+  };
+  for (const double r_weight : {kPreviewRSimulatedRobot, kPreviewRRealRobot}) {
+    PreviewControllerParams params;
+    params.r = r_weight;
+    const DirectOptimum optimum = SolveStepTrackingDirectly(params, step, cycles, kShift_m);
+    const auto run = [&](int num_previews, double* cost) {
+      PreviewControllerParams p = params;
+      p.num_previews = num_previews;
+      PreviewController controller(Gains(p));
+      controller.Reset(0.0, 0.0, 0.0);
+      std::vector<double> preview(num_previews), zmp;
+      double u_last = 0.0;
+      *cost = 0.0;
+      for (int k = 0; k <= cycles; ++k) {
+        zmp.push_back(controller.state()(2));
+        if (k >= 1) {
+          *cost += p.qe * std::pow(zmp[k] - step(k), 2) + p.qx * std::pow(zmp[k] - zmp[k - 1], 2);
+        }
+        if (k == cycles) break;
+        for (int j = 0; j < num_previews; ++j) preview[j] = step(k + 1 + j);
+        const double u = controller.StepWithoutFeedback(preview).zmp_rate_mps;
+        *cost += p.r * (u - u_last) * (u - u_last);
+        u_last = u;
+      }
+      return zmp;
+    };
+    double cost_long = 0.0, cost_released = 0.0;
+    const std::vector<double> long_preview = run(400, &cost_long);
+    const std::vector<double> released = run(params.num_previews, &cost_released);
+    double deviation = 0.0;
+    for (int k = 0; k <= cycles - 100; ++k) {
+      deviation = std::max(deviation, std::abs(long_preview[k] - optimum.zmp_m[k]));
+    }
+    const double rms_optimum = rms_after(optimum.zmp_m);
+    const double rms_released = rms_after(released);
+    std::printf("[ R = %.1f ] ideal cart-table, 50 mm step, RMS error over the 4 s after it: "
+                "direct optimum %.3f mm (ZMP at the step %.2f mm), 400 previews %.3f mm "
+                "(max |p - p_opt| %.2e mm, cost %.6g vs %.6g), released 50 previews %.3f mm "
+                "(cost +%.1f %%)\n",
+                r_weight, rms_optimum * 1e3, optimum.zmp_m[step_cycle] * 1e3,
+                rms_after(long_preview) * 1e3, deviation * 1e3, cost_long, optimum.cost,
+                rms_released * 1e3, (cost_released / optimum.cost - 1.0) * 100.0);
+    EXPECT_LT(deviation, 0.01e-3);
+    EXPECT_NEAR(cost_long, optimum.cost, 1e-4 * optimum.cost);
+    EXPECT_LT(cost_released, (r_weight < 0.5 ? 1.2 : 1.6) * optimum.cost);  // +14 %, +52 %
+    EXPECT_GE(rms_released, rms_optimum);
+    // The optimum of these weights splits the transition around the step: the ZMP is half-way
+    // when the reference steps, and no controller minimising this cost tracks the step with
+    // less than 2 mm RMS after it (docs/balance.md).
+    EXPECT_NEAR(optimum.zmp_m[step_cycle], 0.5 * kShift_m, 0.1 * kShift_m);
+    EXPECT_GT(rms_optimum, 2e-3);
+  }
 }
 
 TEST(PreviewControllerTest, WeightShiftOfTheKickEngineOnTheExactCartTable) {
