@@ -422,6 +422,9 @@ void SimWorld::UpdateServos() {
 void SimWorld::StepPhysics() {
   UpdateServos();
   bt_->robot->clearForcesAndTorques();
+  if (!external_torso_force_W_.isZero()) {
+    bt_->robot->addBaseForce(ToBt(external_torso_force_W_));
+  }
   if (bt_->ball) bt_->ball->clearForcesAndTorques();
   bt_->world->stepSimulation(config_.physics_step, 0, config_.physics_step);
   ++step_count_;

@@ -114,6 +114,11 @@ class SimWorld {
   void StepControlCycle(const Eigen::VectorXd& command);
   // Advances one physics step with the servos on the current delay-line targets.
   void StepPhysics();
+  // An external force on the torso at its centre of mass (world frame, N), applied at every
+  // physics step until changed: a hand holding or tilting the robot, a push. Default zero
+  // (no force is added then).
+  void SetExternalTorsoForce(const Eigen::Vector3d& f_W) { external_torso_force_W_ = f_W; }
+  const Eigen::Vector3d& external_torso_force() const { return external_torso_force_W_; }
 
   double time() const { return static_cast<double>(step_count_) * config_.physics_step; }
   const robot_model::RobotModel& model() const { return model_; }
@@ -156,6 +161,7 @@ class SimWorld {
   int steps_per_cycle_ = 10;
   Eigen::Vector3d last_imu_velocity_ = Eigen::Vector3d::Zero();
   bool has_last_imu_velocity_ = false;
+  Eigen::Vector3d external_torso_force_W_ = Eigen::Vector3d::Zero();
 };
 
 // Roll and pitch (rad) of a rotation, in the z-y-x (yaw-pitch-roll) convention.

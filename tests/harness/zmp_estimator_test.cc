@@ -169,9 +169,21 @@ TEST(ZmpEstimatorSim, StandingOnBothFeetMatchesTheCentreOfPressure) {
     v->Reset(q0, stand);
     extra.push_back(v.get());
   }
+  // The same robot with exact sensors (encoders quantised only): the commands do not depend on
+  // the readings, so its physics is the same, step for step, and the difference of the two
+  // estimates is the sensor noise's part of the error.
+  WorldConfig exact_config = config;
+  exact_config.sensor_noise = false;
+  SimWorld exact_world(model, exact_config, 2026);
+  exact_world.PlaceRobotStanding(stand);
+  ZmpEstimator exact_estimator(model, kickstack::SimulatedRobotZmpEstimatorParams(model));
+  exact_estimator.Reset(exact_world.ReadSensors().joint_angles, stand);
+  const auto exact_recs =
+      RunCycles(exact_world, exact_estimator, Side::kLeft, 250, [&](int) { return stand; });
   const auto recs =
       RunCycles(world, estimator, Side::kLeft, 250, [&](int) { return stand; }, extra);
   ASSERT_EQ(recs.size(), 250u);
+  ASSERT_EQ(exact_recs.size(), 250u);
   const size_t from = 50;  // after 0.5 s of settling
   for (size_t i = from; i < recs.size(); ++i) {
     ASSERT_TRUE(Inside(recs[i].estimate.p_SZmp, kSoleBack, kSoleFront,
@@ -199,6 +211,34 @@ TEST(ZmpEstimatorSim, StandingOnBothFeetMatchesTheCentreOfPressure) {
   EXPECT_LT(augmented.mean.norm(), 0.005);
   EXPECT_LT(augmented.p95, 0.005);
   EXPECT_LT(plain.p95, 0.005);
+
+  // Where the largest errors come from: not from the model, a time offset or the start (the
+  // estimate from exact sensors is within 0.5 mm of the CoP in every cycle), but from the
+  // accelerometer's white noise (sigma_a = 0.1 m/s^2 a reading: (c_z / g) sigma_a = 2.7 mm of
+  // ZMP per axis, / sqrt(n) after the mean of n readings).
+  const ErrorStats exact = CompareWithCop(exact_recs, from, true);
+  PrintStats("both feet, exact sensors", exact);
+  double noise_sq = 0;
+  for (size_t i = from; i < recs.size(); ++i) {
+    ASSERT_NEAR((recs[i].p_SCop - exact_recs[i].p_SCop).norm(), 0.0, 1e-9)
+        << "not the same physics";
+    noise_sq += (recs[i].estimate.p_SZmp - exact_recs[i].estimate.p_SZmp).squaredNorm();
+  }
+  const double noise_sd_per_axis =
+      std::sqrt(noise_sq / (2.0 * static_cast<double>(recs.size() - from)));
+  const int n_average = estimator.params().accel_average_cycles;
+  const double expected_sd = recs[from].estimate.p_SCom.z() / 9.80665 *
+                             model.imu().accel_noise_sd / std::sqrt(double(n_average));
+  std::printf("both feet: the noise's part per axis SD %.2f mm (accelerometer alone, predicted: "
+              "%.2f mm)\n",
+              noise_sd_per_axis * 1e3, expected_sd * 1e3);
+  EXPECT_LT(exact.max, 0.0005);
+  EXPECT_NEAR(noise_sd_per_axis, expected_sd, 0.25 * expected_sd);
+  // Against that noise, the mean of 8 readings (the estimator's accel_average_cycles; 35 ms of
+  // lag instead of 15, which the kick engine does not take: it keeps the default 4) keeps every
+  // cycle within 5 mm.
+  const ErrorStats mean_of_8 = CompareWithCop(recs, from, true, 2);
+  EXPECT_LT(mean_of_8.max, 0.005);
 }
 
 // One foot: the whole-body balance moves the CoM over the left sole in double support
@@ -263,9 +303,12 @@ TEST(ZmpEstimatorSim, StandingOnOneFootMatchesTheCentreOfPressure) {
   EXPECT_LT(augmented.p95, 0.005);
 }
 
-// Tipping over the heels (the paper's Fig. 3a: "the robot is being tilted backwards"): both
-// ankles pitch the body back by 0.1 rad/s from t = 1 s; the CoM passes the heel edge and the
-// robot tips over it (feet rotating toes-up about the heel, CoP at the edge). During the tip:
+// Tipping freely over the heels (no hand: unlike the paper's Fig. 3a, see the hand tests
+// below): both ankles pitch the body back by 0.1 rad/s from t = 1 s; the CoM passes the heel
+// edge and the robot falls over it (feet rotating toes-up about the heel, CoP at the edge).
+// Both estimates then move AWAY from the edge (the foot-flat model CoM misses c_z per rad of
+// the CoM's motion, and the falling body's backward acceleration moves the cart-table ZMP
+// forward); the augmentation recovers 30 of those 262 mm/rad. During the tip:
 //  - the IMU measures more backward pitch than the motor model expects (foot flat):
 //    pitch_model - pitch_imu > 0; so the sign P = TowardsTiltGain() = (-30, +30) mm/rad moves
 //    the augmented estimate back, TOWARDS the heel edge, by 30 mm/rad times that difference,
@@ -273,7 +316,7 @@ TEST(ZmpEstimatorSim, StandingOnOneFootMatchesTheCentreOfPressure) {
 //  - the plain cart-table estimate does not move towards the edge (the model CoM does not
 //    see the tilt; the falling body's backward acceleration moves it forward);
 //  - the augmented estimate is nearer to the CoP than the plain one.
-TEST(ZmpEstimatorSim, TiltingOverTheHeelMovesTheAugmentedEstimateTowardsTheEdge) {
+TEST(ZmpEstimatorSim, FreeTipOverTheHeelAugmentedEstimateNearerTheEdgeThanPlain) {
   const RobotModel& model = DefaultModel();
   WorldConfig config;
   config.with_ball = false;
@@ -390,12 +433,12 @@ TEST(ZmpEstimatorSim, TiltingOverTheHeelMovesTheAugmentedEstimateTowardsTheEdge)
   std::printf("trace: %s\n", path.c_str());
 }
 
-// Sideways: both ankle rolls lean the body to the left at 0.1 rad/s from t = 1 s; the CoM
+// Sideways, tipping freely: both ankle rolls lean the body to the left at 0.1 rad/s from t = 1 s; the CoM
 // moves over the left sole (the right foot unloads) and past its outer edge (+y), and the left
 // foot rolls over that edge. The IMU measures more left lean (roll more negative) than the
 // foot-flat model: roll_model - roll_imu > 0, so P_y = +30 mm/rad (the default) moves the
 // augmented estimate towards the outer edge (+y) and the printed P_y = -30 away from it.
-TEST(ZmpEstimatorSim, TiltingOverTheOuterEdgeMovesTheAugmentedEstimateTowardsTheEdge) {
+TEST(ZmpEstimatorSim, FreeTipOverTheOuterEdgeAugmentedEstimateNearerTheEdgeThanPlain) {
   const RobotModel& model = DefaultModel();
   WorldConfig config;
   config.with_ball = false;
@@ -462,6 +505,157 @@ TEST(ZmpEstimatorSim, TiltingOverTheOuterEdgeMovesTheAugmentedEstimateTowardsThe
   EXPECT_LT(moved_plain, 0.001);              // the plain one does not move towards it
   EXPECT_GT(moved_aug, moved_plain + 0.003);
   EXPECT_LT(sum_aug, sum_plain);
+}
+
+// The paper's Fig. 3a: "the estimated ZMP position with and without tilt detection while the
+// robot is being tilted backwards". The robot stands in the stand pose (commands fixed) and a
+// hand on the torso tilts it over a sole edge: a horizontal force at the torso's centre of mass
+// (SimWorld::SetExternalTorsoForce), a PID on the support sole's measured tilt that makes it
+// follow 0 -> 0.3 rad at 0.1 rad/s from t = 1 s and then hold 0.3 rad (the robot is not falling:
+// the hand holds it). The joints stay where they are, so the motor model's CoM does not move and
+// the accelerations are small: the plain cart-table estimate stays where it was ("tilting the
+// robot over the edges of the supporting foot does not influence the estimated ZMP", paper
+// section 3), while the augmented one moves by |P| (gamma - phi) towards the edge the robot
+// is tilted over. Frame S: the left sole as the foot-flat model has it.
+struct HandTilt {
+  int axis = 0;         // 0: pitch backwards over the heels (x); 1: roll left over the left
+                        // sole's outer edge (y)
+  double edge_m = 0;    // the edge in S on that axis
+  double towards = 0;   // +1 / -1: the direction from the CoM to the edge on that axis
+};
+
+struct HandTiltResult {
+  std::vector<CycleRecord> recs;
+  std::vector<ZmpEstimate> printed;  // the printed P = (30, -30)
+  std::vector<double> tilt;          // the sole's tilt about the edge, rad (0 flat, > 0 tilted)
+  std::vector<double> force;         // the hand's force along the axis, N
+};
+
+HandTiltResult RunHandTilt(const HandTilt& how, uint64_t seed) {
+  const RobotModel& model = DefaultModel();
+  WorldConfig config;
+  config.with_ball = false;
+  SimWorld world(model, config, seed);
+  const Eigen::VectorXd stand = model.Pose("stand");
+  world.PlaceRobotStanding(stand);
+  ZmpEstimatorParams params = kickstack::SimulatedRobotZmpEstimatorParams(model);
+  ZmpEstimator estimator(model, params);
+  ZmpEstimatorParams released = params;
+  released.tilt_gain_m_per_rad = kickstack::ReleasedTiltGain();
+  ZmpEstimator printed_sign(model, released);
+  const Eigen::VectorXd q0 = world.ReadSensors().joint_angles;
+  estimator.Reset(q0, stand);
+  printed_sign.Reset(q0, stand);
+  // The hand: torque about the edge ~ F * 0.33 m; gains for a ~16 rad/s, well damped loop on
+  // the robot's ~0.4 kg m^2 about the edge; the integral carries the gravity moment.
+  constexpr double kP = 300, kD = 30, kI = 600;  // N/rad, N s/rad, N/(rad s)
+  double integral = 0, last_tilt = 0;
+  HandTiltResult out;
+  for (int k = 0; k < 700; ++k) {
+    const SensorReading reading = world.ReadSensors();
+    CycleRecord rec;
+    rec.t = reading.time;
+    rec.estimate = estimator.Update(InputOf(reading, Side::kLeft));
+    out.printed.push_back(printed_sign.Update(InputOf(reading, Side::kLeft)));
+    const Eigen::Isometry3d X_WS = SupportSoleInWorld(world, Side::kLeft);
+    if (k > 0) rec.p_SCop = (X_WS.inverse() * world.last_cycle_contacts().p_WCop).head<2>();
+    rec.sole_roll = RollPitch(X_WS.linear()).x();
+    rec.sole_pitch = RollPitch(X_WS.linear()).y();
+    // Tilted backwards: pitch < 0; to the left: roll < 0.
+    const double tilt = -(how.axis == 0 ? rec.sole_pitch : rec.sole_roll);
+    const double target = std::clamp(0.1 * (rec.t - 1.0), 0.0, 0.3);
+    const double error = target - tilt;
+    integral += error * 0.01;
+    const double rate = k > 0 ? (tilt - last_tilt) / 0.01 : 0.0;
+    last_tilt = tilt;
+    const double f = kP * error - kD * rate + kI * integral;  // along the tilt direction
+    // Backwards is -x; to the left is +y.
+    world.SetExternalTorsoForce(how.axis == 0 ? Eigen::Vector3d(-f, 0, 0)
+                                              : Eigen::Vector3d(0, f, 0));
+    out.recs.push_back(rec);
+    out.tilt.push_back(tilt);
+    out.force.push_back(f);
+    estimator.RecordCommand(stand);
+    printed_sign.RecordCommand(stand);
+    world.StepControlCycle(stand);
+    if (world.Fallen()) break;
+  }
+  return out;
+}
+
+void CheckHandTilt(const HandTilt& how, const char* name) {
+  const HandTiltResult r = RunHandTilt(how, 7);
+  ASSERT_EQ(r.recs.size(), 700u) << "fell";
+  const int i = how.axis;
+  // Means over 0.5 s before the hand acts and over the last 2 s (held at 0.3 rad).
+  const auto mean = [&](double t0, double t1, const std::function<double(size_t)>& f) {
+    double sum = 0;
+    int n = 0;
+    for (size_t k = 0; k < r.recs.size(); ++k) {
+      if (r.recs[k].t >= t0 - 1e-9 && r.recs[k].t < t1 - 1e-9) {
+        sum += f(k);
+        ++n;
+      }
+    }
+    return sum / n;
+  };
+  const auto augmented = [&](size_t k) { return r.recs[k].estimate.p_SZmp[i]; };
+  const auto plain = [&](size_t k) { return r.recs[k].estimate.p_SZmpCartTable[i]; };
+  const auto printed = [&](size_t k) { return r.printed[k].p_SZmp[i]; };
+  const auto cop = [&](size_t k) { return r.recs[k].p_SCop[i]; };
+  const auto dtilt = [&](size_t k) {
+    const ZmpEstimate& e = r.recs[k].estimate;
+    return i == 0 ? e.model_tilt.pitch_rad - e.measured_tilt.pitch_rad
+                  : e.model_tilt.roll_rad - e.measured_tilt.roll_rad;
+  };
+  const double b0 = 0.5, b1 = 1.0, h0 = 5.0, h1 = 7.0;
+  const double tilt_held = mean(h0, h1, [&](size_t k) { return r.tilt[k]; });
+  const double dtilt_held = mean(h0, h1, dtilt);
+  // Movement towards the edge (> 0: towards it), mm.
+  const double moved_aug = how.towards * (mean(h0, h1, augmented) - mean(b0, b1, augmented));
+  const double moved_plain = how.towards * (mean(h0, h1, plain) - mean(b0, b1, plain));
+  const double moved_printed = how.towards * (mean(h0, h1, printed) - mean(b0, b1, printed));
+  std::printf("%s by hand: sole tilted %.3f rad (model - IMU %.3f rad), hand force %.1f N; CoP "
+              "%.1f -> %.1f mm (edge %.1f mm); towards the edge: augmented moved %.1f mm, plain "
+              "%.1f mm, printed P %.1f mm (30 mm/rad x model - IMU = %.1f mm)\n",
+              name, tilt_held, dtilt_held, r.force.back(), mean(b0, b1, cop) * 1e3,
+              mean(h0, h1, cop) * 1e3, how.edge_m * 1e3, moved_aug * 1e3, moved_plain * 1e3,
+              moved_printed * 1e3, 30.0 * dtilt_held);
+  std::printf("   t     tilt    CoP   augmented  plain  printed-P  [rad, mm]\n");
+  for (size_t k = 50; k < r.recs.size(); k += 25) {
+    std::printf("  %.2f  %.3f  %6.1f  %6.1f  %6.1f  %6.1f\n", r.recs[k].t, r.tilt[k],
+                cop(k) * 1e3, augmented(k) * 1e3, plain(k) * 1e3, printed(k) * 1e3);
+  }
+  EXPECT_NEAR(tilt_held, 0.3, 0.01);
+  EXPECT_NEAR(mean(h0, h1, cop), how.edge_m, 0.002);  // the foot stands on its edge
+  EXPECT_NEAR(dtilt_held, tilt_held, 0.03);           // the IMU sees the tilt, the model not
+  // The plain estimate does not move towards the edge (the servos' sag under the changed
+  // load moves the model CoM by ~1.5 mm), the augmented one moves by 30 mm/rad times the
+  // tilt difference towards it, the printed sign as far away from it.
+  EXPECT_LT(std::abs(moved_plain), 0.003);
+  EXPECT_GT(moved_aug, moved_plain + 0.8 * 0.030 * dtilt_held);
+  EXPECT_GT(moved_aug, 0.006);
+  EXPECT_LT(moved_printed, moved_plain - 0.8 * 0.030 * dtilt_held);
+
+  // The Fig. 3a trace.
+  const std::string path = ::testing::TempDir() + "zmp_hand_tilt_" + name + ".csv";
+  std::ofstream csv(path);
+  csv << "t_s,sole_tilt_rad,hand_force_N,cop_mm,zmp_augmented_mm,zmp_plain_mm,"
+         "zmp_printed_sign_mm,model_minus_imu_rad\n";
+  for (size_t k = 1; k < r.recs.size(); ++k) {
+    csv << r.recs[k].t << ',' << r.tilt[k] << ',' << r.force[k] << ',' << cop(k) * 1e3 << ','
+        << augmented(k) * 1e3 << ',' << plain(k) * 1e3 << ',' << printed(k) * 1e3 << ','
+        << dtilt(k) << '\n';
+  }
+  std::printf("trace: %s\n", path.c_str());
+}
+
+TEST(ZmpEstimatorSim, TiltedBackwardsByHandTheAugmentedEstimateMovesTowardsTheHeel) {
+  CheckHandTilt({0, kSoleBack, -1.0}, "backwards");
+}
+
+TEST(ZmpEstimatorSim, TiltedOverTheOuterEdgeByHandTheAugmentedEstimateMovesTowardsIt) {
+  CheckHandTilt({1, kSoleOuter, +1.0}, "left");
 }
 
 }  // namespace
