@@ -1,7 +1,8 @@
 // The ZMP estimator on the simulated robot (paper section 3): standing still on both feet and
 // on one foot (a pose from the whole-body balance), the estimate against the centre of
-// pressure of Bullet's contact forces; tipping over the heels, the tilt augmentation against
-// the plain cart-table estimate (the paper's Fig. 3a). docs/balance.md.
+// pressure of Bullet's contact forces (and, on both feet, against a noise-free twin); the
+// robot tilted over a sole edge by a hand, the tilt augmentation against the plain cart-table
+// estimate (the paper's Fig. 3a); tipping freely over an edge. docs/balance.md.
 #include "kickstack/zmp_estimator.h"
 
 #include <algorithm>
