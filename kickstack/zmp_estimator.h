@@ -30,9 +30,10 @@
 //       c_x' = c_x + P_x (pitch_model - pitch_imu),  c_y' = c_y + P_y (roll_model - roll_imu).
 //     Default P = kTowardsTiltGain = (-0.030, +0.030) m/rad: the sign that moves the estimate
 //     TOWARDS the edge the robot tips over, with our angles (right-handed about S: pitch > 0
-//     leaning forward, roll > 0 leaning right), determined in the simulation by tipping the
-//     robot over its heels and over a sole's outer edge (tests/harness/zmp_estimator_test.cc:
-//     the IMU then measures more tilt than the foot-flat model). It is the negative of the paper's printed P =
+//     leaning forward, roll > 0 leaning right), determined in the simulation by tilting the
+//     robot over its heels and over a sole's outer edge, by a hand as in the paper's Fig. 3a
+//     and tipping freely (tests/harness/zmp_estimator_test.cc: the IMU then measures more
+//     tilt than the foot-flat model). It is the negative of the paper's printed P =
 //     (30, -30) in this form, i.e. c_x' = c_x + 30 (pitch_imu - pitch_model), c_y' = c_y -
 //     30 (roll_imu - roll_model) in mm, where the reference prints c_x - 30 (...) and
 //     c_y + 30 (...): the printed signs belong to a convention with the opposite angle (or
