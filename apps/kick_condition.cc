@@ -265,7 +265,7 @@ void WriteKickTrace(const robot_model::RobotModel& model, const KickSetup& setup
   std::ostringstream csv;
   csv << "t_s,phase,zmp_ref_x_m,zmp_ref_y_m,zmp_est_x_m,zmp_est_y_m,com_target_x_m,com_target_y_m,"
          "com_target_z_m,com_est_x_m,com_est_y_m,com_est_z_m,kick_foot_x_m,kick_foot_y_m,kick_foot_z_m,"
-         "cop_x_m,cop_y_m,floor_force_N,torso_tilt_deg,ball_x_m,ball_y_m,ball_z_m,torso_roll_cmd_deg,"
+         "kick_foot_meas_x_m,kick_foot_meas_y_m,kick_foot_meas_z_m,cop_x_m,cop_y_m,floor_force_N,torso_tilt_deg,ball_x_m,ball_y_m,ball_z_m,torso_roll_cmd_deg,"
          "torso_pitch_cmd_deg,torso_roll_imu_deg,torso_pitch_imu_deg";
   for (const auto& j : model.joints()) csv << ",cmd_" << j.name << "_rad";
   for (const auto& j : model.joints()) csv << ",meas_" << j.name << "_rad";
@@ -280,11 +280,19 @@ void WriteKickTrace(const robot_model::RobotModel& model, const KickSetup& setup
                                               const Eigen::VectorXd& command) {
     const auto& engine = dynamic_cast<const kickstack::KickEngine&>(ctrl);
     const kickstack::KickEngineTrace& t = engine.trace();
+    // The kick sole as simulated (Bullet), in the current support-sole frame S.
+    const auto X_WLink = world.LinkPosesFromBullet();
+    const bool left_kick = c.leg == robot_model::Side::kLeft;
+    const Eigen::Vector3d p_SKickMeas =
+        (robot_model::FramePose(model, X_WLink, model.FrameIndex(left_kick ? "RSole" : "LSole")).inverse() *
+         robot_model::FramePose(model, X_WLink, model.FrameIndex(left_kick ? "LSole" : "RSole")))
+            .translation();
     std::snprintf(buf, sizeof buf, "%.3f", reading.time);
     csv << buf << "," << ctrl.Phase();
     for (double x : {t.zmp_reference.x(), t.zmp_reference.y(), t.zmp_estimate.x(), t.zmp_estimate.y(),
                      t.com_target.x(), t.com_target.y(), t.com_target.z(), t.com_estimate.x(),
                      t.com_estimate.y(), t.com_estimate.z(), t.kick_foot.x(), t.kick_foot.y(), t.kick_foot.z(),
+                     p_SKickMeas.x(), p_SKickMeas.y(), p_SKickMeas.z(),
                      world.last_cycle_contacts().p_WCop.x(), world.last_cycle_contacts().p_WCop.y(),
                      world.last_cycle_contacts().floor_normal_force, world.TorsoTilt() * 180 / M_PI,
                      world.ball_state().p_WBall.x(), world.ball_state().p_WBall.y(),

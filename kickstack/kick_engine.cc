@@ -18,6 +18,21 @@ double Smooth(double u) {
   return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
 }
 
+// The demonstration from t = from_s on (rows k >= round(from_s / dt)), time shifted to 0.
+Demonstration DropLeadingSamples(const Demonstration& demo, double from_s) {
+  const int k0 = static_cast<int>(std::lround(from_s / demo.dt_s));
+  if (std::abs(k0 * demo.dt_s - from_s) > 1e-9 || k0 < 0 || demo.num_samples() - k0 < 3) {
+    throw std::invalid_argument("kick engine: the key-frame weight shift must end on a sample of the demonstration");
+  }
+  Demonstration out;
+  out.dt_s = demo.dt_s;
+  const int n = demo.num_samples() - k0;
+  out.position = demo.position.bottomRows(n);
+  if (demo.velocity.size() != 0) out.velocity = demo.velocity.bottomRows(n);
+  if (demo.acceleration.size() != 0) out.acceleration = demo.acceleration.bottomRows(n);
+  return out;
+}
+
 Eigen::Isometry3d Translation(const Eigen::Vector3d& p) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = p;
@@ -39,8 +54,12 @@ std::shared_ptr<const KickEngineResources> KickEngineResources::Create(
   pc.observer_r0_diag *= params.observer_measurement_noise_scale;
   r->gains = std::make_shared<const PreviewGains>(ComputePreviewGains(pc));
   r->balancer = std::make_unique<WholeBodyBalancer>(model);
-  // The DMP kick imitates the key-frame kick's kick-foot trajectory (the paper's Table 3).
-  r->kick_dmp = std::make_unique<DmpModel>(DmpModel::Imitate(DmpParameters{}, SampleKickFootTrajectory(keyframe)));
+  // The DMP kick imitates the key-frame kick's kick-foot trajectory (the paper's Table 3),
+  // by default from the end of the file's first phase (the key-frame kick's weight shift, during
+  // which the foot rests): the DMP kick has done its own weight shift when the DMP starts.
+  Demonstration demo = SampleKickFootTrajectory(keyframe);
+  if (!params.dmp_imitates_weight_shift) demo = DropLeadingSamples(demo, keyframe.phases.front().duration_s);
+  r->kick_dmp = std::make_unique<DmpModel>(DmpModel::Imitate(DmpParameters{}, demo));
   DmpParameters back;
   back.num_kernels = 20;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(3);

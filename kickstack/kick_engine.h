@@ -72,6 +72,15 @@ struct KickEngineParams {
   // and the error integral winds up); R0 x 100 keeps the feedback and the robot standing.
   double observer_measurement_noise_scale = 100.0;
   bool zmp_feedback = true;             // false: the preview plan open loop
+  // false (default): the kick DMP imitates the key-frame kick foot from the end of the file's
+  // first phase (its weight shift, 0.58 s with the foot at rest) on, tau = 0.38 s; true: the
+  // whole file, tau = 0.96 s, as the B-Human release imitated its whole kick. With the rest
+  // inside the DMP, every goal or speed other than the demonstration's moves the resting foot
+  // (the path bends towards the goal while s f(s) A no longer cancels the moving target):
+  // forward at reduced speed (24 mm at 1/2 speed, into a ball 21 mm ahead of the toe) and
+  // down into the floor by the goal's z offset (ball radius 32.5 mm against the demonstrated
+  // 37 mm: -2.7 mm), which stretches the kick knee fully before the lift (docs/kick_engine.md).
+  bool dmp_imitates_weight_shift = false;
   double foot_length_m = 0.085;         // ankle to the toe's kicking point (reference)
   double ball_radius_m = 0.0325;
 };
