@@ -2,6 +2,7 @@
 // DIR/summary.json (the paper's columns, Royston H and p), optionally a trace of trial 0.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -32,6 +33,7 @@ struct KickOptions {
   double speed_fraction = 1.0;
   std::string out;
   bool trace = false;
+  int trace_trial = -1;  // -1: not given (trial 0 with --trace)
   bool json = false;
   std::string robot;
 };
@@ -75,6 +77,10 @@ int RunKick(const KickOptions& o) {
     throw std::invalid_argument("option --speed-fraction: expected a value in (0, 2], got " +
                                 std::to_string(o.speed_fraction));
   }
+  if (o.trace_trial >= o.trials) {
+    throw std::invalid_argument("option --trace-trial: expected a trial index below --trials " +
+                                std::to_string(o.trials) + ", got " + std::to_string(o.trace_trial));
+  }
   if (o.threads < 0) throw std::invalid_argument("option --threads: expected >= 0, got " + std::to_string(o.threads));
   WarnIfNotRelease();
   const robot_model::RobotModel model =
@@ -98,13 +104,15 @@ int RunKick(const KickOptions& o) {
   WriteFileAtomically(out + "/trials.csv", csv);
   WriteFileAtomically(out + "/summary.json", doc.dump(2) + "\n");
   WriteRestPositionFigure(condition.name, outcomes, out);
-  if (o.trace) WriteKickTrace(model, setup, condition, specs.front(), out);
+  const bool trace = o.trace || o.trace_trial >= 0;
+  const int traced = std::max(0, o.trace_trial);
+  if (trace) WriteKickTrace(model, setup, condition, specs[traced], out);
   if (o.json) {
     std::cout << doc.dump(2) << "\n";
   } else {
     PrintConditionTable({summary});
     std::printf("wrote %s/trials.csv and %s/summary.json%s\n", out.c_str(), out.c_str(),
-                o.trace ? " and the trace of trial 0" : "");
+                trace ? (" and the trace of trial " + std::to_string(traced)).c_str() : "");
   }
   return 0;
 }
@@ -124,6 +132,8 @@ void RegisterKickCommand(CLI::App& app, CommandRegistry& registry) {
   kick->add_option("--speed-fraction", o->speed_fraction, "Fraction of the default kick speed")->capture_default_str();
   kick->add_option("--out", o->out, "Output directory (default results/kick_<kick>_<leg>)");
   kick->add_flag("--trace", o->trace, "Also write the per-cycle trace and figures of trial 0");
+  kick->add_option("--trace-trial", o->trace_trial, "Trace this trial instead of trial 0 (implies --trace)")
+      ->check(CLI::NonNegativeNumber);
   kick->add_flag("--json", o->json, "Print summary.json on stdout");
   kick->add_option("--robot", o->robot, "Robot sidecar TOML (default: the NAO V5 in robot_model/data)");
   registry.Add(kick, [o] { return RunKick(*o); });

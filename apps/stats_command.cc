@@ -11,6 +11,10 @@
 //       The paper's columns (Tables 3 and 4) from ball start and rest positions in metres:
 //       average distance, average angular deviation, average ball location (lateral,
 //       forward) in cm, Royston H and p; with standard deviations and 95 % intervals.
+//   welch FILE_X FILE_Y [--column distance_m] [--json]
+//       Welch's two-sample t test of one column's means (e.g. the distances of two kick
+//       conditions' trials.csv): means, t, Welch-Satterthwaite df, two-sided p and the
+//       one-sided p for mean(Y) > mean(X).
 // Human-readable tables on stdout by default, one JSON document with --json. Input errors
 // are thrown as std::invalid_argument naming the file, line/column and problem (exit 2).
 #include <cmath>
@@ -27,6 +31,7 @@
 
 #include "apps/command.h"
 #include "stats/csv_table.h"
+#include "stats/descriptive.h"
 #include "stats/kick_statistics.h"
 #include "stats/royston.h"
 #include "stats/shapiro_francia.h"
@@ -50,6 +55,9 @@ struct StatsOptions {
   std::string rest_columns = "ball_rest_x_m,ball_rest_y_m";
   double direction_deg = 0.0;
   std::string origin = "start";
+  // welch
+  std::string file_y;
+  std::string column = "distance_m";
 };
 
 std::string Format(const char* format, double value) {
@@ -315,6 +323,36 @@ int RunKicks(const StatsOptions& o) {
   return 0;
 }
 
+int RunWelch(const StatsOptions& o) {
+  const Eigen::VectorXd x = CsvTable::ReadFile(o.file).NumericColumn(o.column);
+  const Eigen::VectorXd y = CsvTable::ReadFile(o.file_y).NumericColumn(o.column);
+  const stats::WelchTestResult r =
+      WithFile(o.file + ", " + o.file_y, [&] { return stats::WelchTTest(x, y); });
+  if (o.json) {
+    json out;
+    out["context"] = Context("welch", o.file);
+    out["context"]["input_y"] = o.file_y;
+    out["column"] = o.column;
+    out["n_x"] = x.size();
+    out["n_y"] = y.size();
+    out["mean_x"] = stats::Mean(x);
+    out["mean_y"] = stats::Mean(y);
+    out["t"] = r.t;
+    out["df"] = r.df;
+    out["p_two_sided"] = r.p_two_sided;
+    out["p_greater"] = r.p_greater;
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("Welch t test of %s: X = %s (n %d, mean %.4g), Y = %s (n %d, mean %.4g)\n",
+              o.column.c_str(), o.file.c_str(), static_cast<int>(x.size()), stats::Mean(x),
+              o.file_y.c_str(), static_cast<int>(y.size()), stats::Mean(y));
+  std::printf("  t = %.4g, df = %.4g, p (two-sided) = %.4g, p (mean Y > mean X) = %.4g\n", r.t,
+              r.df, r.p_two_sided, r.p_greater);
+  std::fflush(stdout);
+  return 0;
+}
+
 void AddFileAndJson(CLI::App* sub, StatsOptions& o) {
   sub->add_option("file", o.file, "numeric CSV file with a header row")->required();
   sub->add_flag("--json", o.json, "print one JSON document instead of a table");
@@ -362,6 +400,14 @@ void RegisterStatsCommand(CLI::App& app, CommandRegistry& registry) {
       ->capture_default_str();
   kicks->add_option("--alpha", options->alpha, "significance level")->capture_default_str();
   registry.Add(kicks, [options] { return RunKicks(*options); });
+
+  CLI::App* welch = stats->add_subcommand(
+      "welch", "Welch's two-sample t test of one column's means in two CSV files");
+  AddFileAndJson(welch, *options);
+  welch->add_option("file_y", options->file_y, "second CSV file (sample Y)")->required();
+  welch->add_option("--column", options->column, "numeric column to compare")
+      ->capture_default_str();
+  registry.Add(welch, [options] { return RunWelch(*options); });
 }
 
 }  // namespace kickbench::apps

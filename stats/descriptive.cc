@@ -48,6 +48,27 @@ SampleSummary Summarize(const Eigen::Ref<const Eigen::VectorXd>& x, double confi
   return s;
 }
 
+WelchTestResult WelchTTest(const Eigen::Ref<const Eigen::VectorXd>& x,
+                           const Eigen::Ref<const Eigen::VectorXd>& y) {
+  if (x.size() < 2 || y.size() < 2) {
+    throw std::invalid_argument("Welch test needs at least 2 values per sample, got " +
+                                std::to_string(x.size()) + " and " + std::to_string(y.size()));
+  }
+  if (!x.allFinite() || !y.allFinite()) throw std::invalid_argument("Welch test of a sample with NaN or infinite values");
+  const double nx = static_cast<double>(x.size()), ny = static_cast<double>(y.size());
+  const double vx = std::pow(SampleStandardDeviation(x), 2) / nx;
+  const double vy = std::pow(SampleStandardDeviation(y), 2) / ny;
+  if (!(vx + vy > 0.0)) throw std::invalid_argument("Welch test of two constant samples");
+  WelchTestResult r;
+  r.mean_difference = Mean(y) - Mean(x);
+  r.t = r.mean_difference / std::sqrt(vx + vy);
+  r.df = (vx + vy) * (vx + vy) / (vx * vx / (nx - 1.0) + vy * vy / (ny - 1.0));
+  const boost::math::students_t_distribution<double> dist(r.df);
+  r.p_two_sided = 2.0 * boost::math::cdf(boost::math::complement(dist, std::abs(r.t)));
+  r.p_greater = boost::math::cdf(boost::math::complement(dist, r.t));
+  return r;
+}
+
 double PearsonKurtosis(const Eigen::Ref<const Eigen::VectorXd>& x) {
   if (x.size() < 2) throw std::invalid_argument("kurtosis needs at least 2 values");
   const Eigen::ArrayXd d = x.array() - Mean(x);

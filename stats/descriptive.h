@@ -6,6 +6,9 @@
 //   CI        xbar -+ t_{(1+c)/2, n-1} s / sqrt(n)                      (Student t, level c)
 //   kurtosis  k = n sum d^4 / (sum d^2)^2, d = x - xbar        (Pearson, non-excess, biased;
 //             R's moments::kurtosis; 3 for a normal distribution)
+//   Welch     t = (ybar - xbar) / sqrt(s_x^2 / n_x + s_y^2 / n_y), Welch-Satterthwaite
+//             df = (v_x + v_y)^2 / (v_x^2 / (n_x - 1) + v_y^2 / (n_y - 1)), v = s^2 / n;
+//             p from the Student t distribution with df (R's t.test(x, y), var.equal = FALSE)
 //
 // Units are those of the data. All functions are pure and thread-safe; sums are two-pass
 // (centred) for accuracy. Vectors are (n), matrices (n x p), one column per variable.
@@ -40,6 +43,19 @@ SampleSummary Summarize(const Eigen::Ref<const Eigen::VectorXd>& x, double confi
 // Pearson kurtosis k (see above). Needs n >= 2 and a non-constant x, else throws
 // std::invalid_argument.
 double PearsonKurtosis(const Eigen::Ref<const Eigen::VectorXd>& x);
+
+// Welch's two-sample t test of the means of x and y (unequal variances; see above).
+struct WelchTestResult {
+  double mean_difference = 0.0;  // ybar - xbar
+  double t = 0.0;                // (ybar - xbar) / standard error
+  double df = 0.0;               // Welch-Satterthwaite degrees of freedom
+  double p_two_sided = 1.0;      // P(|T| >= |t|)
+  double p_greater = 1.0;        // one-sided, alternative mean(y) > mean(x): P(T >= t)
+};
+// Needs n >= 2 finite values in each sample and not both constant; std::invalid_argument
+// otherwise.
+WelchTestResult WelchTTest(const Eigen::Ref<const Eigen::VectorXd>& x,
+                           const Eigen::Ref<const Eigen::VectorXd>& y);
 
 // sum_i a_i b_i with Neumaier's compensated summation (error ~ eps, independent of n).
 // The normality tests use it for the centred sums behind 1 - W. a and b have equal size.

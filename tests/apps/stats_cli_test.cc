@@ -131,6 +131,22 @@ TEST_F(StatsCli, KicksWithTooFewKicksReportsRoystonUnavailable) {
   EXPECT_THAT(j["royston_unavailable"].get<std::string>(), HasSubstr("n = 3"));
 }
 
+TEST_F(StatsCli, WelchComparesOneColumnOfTwoFiles) {
+  const std::string x = Write("x.csv", "condition,distance_m\na,1\na,2\na,3\na,4\na,5\n");
+  const std::string y = Write("y.csv", "condition,distance_m\nb,2\nb,4\nb,6\nb,8\nb,10\n");
+  RunResult r = Run("stats welch '" + x + "' '" + y + "' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["t"].get<double>(), 1.8973666, 1e-6);  // R: t.test(y, x)
+  EXPECT_NEAR(j["df"].get<double>(), 5.8823529, 1e-6);
+  EXPECT_NEAR(j["p_two_sided"].get<double>(), 0.107531, 2e-6);
+  EXPECT_NEAR(j["mean_y"].get<double>(), 6.0, 1e-12);
+  r = Run("stats welch '" + x + "' '" + y + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("p (two-sided) = 0.1075"));
+  ExpectInputError("stats welch '" + x + "' '" + y + "' --column speed", {"missing column 'speed'"});
+}
+
 TEST_F(StatsCli, InputErrorsAreOneLineNamingTheProblemWithExitStatusTwo) {
   const std::string constant = Write("constant.csv", "\"x1\",\"x2\"\n1,5\n2,5\n3,5\n4,5\n5,5\n");
   ExpectInputError("stats royston '" + constant + "'",
