@@ -9,7 +9,8 @@
 //                 is within 8 mm of the target (the stability gate; or after gate_timeout).
 //                 Key-frame kick: the CoM follows a smooth (quintic) shift over the first
 //                 phase of the key-frame file, no ZMP feedback ("its own simpler balance").
-//   kick          DMP kick: the kick DMP (imitating the key-frame kick-foot trajectory) with
+//   kick          DMP kick: the kick DMP (imitating the key-frame kick-foot trajectory from
+//                 the end of the file's weight-shift phase, the lift, on) with
 //                 its goal from the ball position and its goal velocity from the requested
 //                 kick speed; then the foot keeps moving at the kick speed for 3 cycles.
 //                 Key-frame kick: the Bezier phases of the file, goal shifted to the ball.
