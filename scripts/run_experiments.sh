@@ -87,6 +87,13 @@ forward_ball 80,0 1.0
 speed_3_4 0,0 0.75
 speed_1_2 0,0 0.5
 CONDITIONS
+  # The issue's check: distance at 1/2 < 3/4 < full speed (full speed: Table 3's DMP left kick).
+  "$kb" stats welch "$out/speed_1_2/trials.csv" "$out/speed_3_4/trials.csv" | sed -n 2p \
+      | sed 's/^ */1\/2 < 3\/4 speed: /' >> "$out/welch.txt"
+  if [ -e results/table3/dmp_left/trials.csv ]; then
+    "$kb" stats welch "$out/speed_3_4/trials.csv" results/table3/dmp_left/trials.csv | sed -n 2p \
+        | sed 's/^ */3\/4 < full speed: /' >> "$out/welch.txt"
+  fi
 }
 
 run_experiment foundation foundation
@@ -167,6 +174,14 @@ report=results/.REPORT.md.partial
   echo "$header"
   cat results/table4/table.txt
   echo '```'
+  if [ -e results/table4/welch.txt ]; then
+    echo
+    echo "Welch t tests of the distances (\`kickbench stats welch\`):"
+    echo
+    echo '```'
+    cat results/table4/welch.txt
+    echo '```'
+  fi
   echo
   echo "| | Left ball | Forward ball | 3/4 speed | 1/2 speed |"
   echo "|---|---|---|---|---|"

@@ -1,4 +1,4 @@
-// Command-line tests of `kickbench stats royston|shapiro|kicks`: the built binary is run on
+// Command-line tests of `kickbench stats royston|shapiro|kicks|welch`: the built binary is run on
 // the shared reference data and on small generated files (outputs, JSON, errors, exit codes).
 #include <sys/wait.h>
 #include <unistd.h>
