@@ -16,6 +16,8 @@
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "robot_model/toml_reader.h"
+
 namespace kickbench::robot_model {
 namespace {
 
@@ -143,17 +145,7 @@ class TableReader {
   std::string Dotted(const std::string& key) const {
     return path_.empty() ? key : path_ + "." + key;
   }
-  static std::string Show(const toml::node& node) {
-    std::ostringstream out;
-    if (node.is_table()) return "a table";
-    if (node.is_array()) {
-      out << "an array " << *node.as_array();
-      return out.str();
-    }
-    out << node.type() << " ";
-    node.visit([&out](auto&& v) { out << v; });
-    return out.str();
-  }
+  static std::string Show(const toml::node& node) { return DescribeTomlNode(node); }
 
   std::string file_;
   const toml::table& table_;
