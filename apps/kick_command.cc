@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -67,7 +68,9 @@ int RunKick(const KickOptions& o) {
   const auto progress = [&](int done) {
     if (tty) std::fprintf(stderr, "\r%s: %d/%d kicks", condition.name.c_str(), done, o.trials);
   };
+  const auto start = std::chrono::steady_clock::now();
   const auto outcomes = RunCondition(model, setup, condition, o.trials, o.seed, o.threads, progress);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (tty) std::fprintf(stderr, "\n");
   const nlohmann::json context = ContextBlock(o.threads, o.seed);
   const nlohmann::json summary = WriteConditionResults(out, condition, outcomes, context);
@@ -79,6 +82,7 @@ int RunKick(const KickOptions& o) {
     std::cout << doc.dump(2) << "\n";
   } else {
     PrintConditionTable({summary});
+    std::printf("%s\n", ThroughputNote(outcomes, wall_s).c_str());
     std::printf("wrote %s/trials.csv and %s/summary.json%s\n", out.c_str(), out.c_str(),
                 trace ? (" and the trace of trial " + std::to_string(traced)).c_str() : "");
   }

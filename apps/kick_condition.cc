@@ -145,6 +145,15 @@ std::vector<harness::TrialOutcome> RunCondition(const robot_model::RobotModel& m
   return harness::RunTrials(model, specs, setup.Factory(c), threads, progress);
 }
 
+std::string ThroughputNote(const std::vector<harness::TrialOutcome>& outcomes, double wall_s) {
+  double simulated = 0;
+  for (const auto& o : outcomes) simulated += o.sim_time;
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%zu kicks in %.1f s of wall time: %.2f kicks/s, real-time factor %.1f",
+                outcomes.size(), wall_s, static_cast<double>(outcomes.size()) / wall_s, simulated / wall_s);
+  return buf;
+}
+
 nlohmann::json WriteConditionResults(const std::string& dir, const KickCondition& c,
                                      const std::vector<harness::TrialOutcome>& outcomes,
                                      const nlohmann::json& context) {

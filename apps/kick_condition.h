@@ -49,6 +49,10 @@ std::vector<harness::TrialOutcome> RunCondition(const robot_model::RobotModel& m
                                                 const KickCondition& c, int trials, uint64_t suite_seed,
                                                 int threads, const std::function<void(int done)>& progress = {});
 
+// "30 kicks in 21.4 s of wall time: 1.40 kicks/s, real-time factor 9.8" (the throughput
+// line of `kick` and `run`; simulated seconds summed over the kicks).
+std::string ThroughputNote(const std::vector<harness::TrialOutcome>& outcomes, double wall_s);
+
 // Writes the results of one condition into `dir`: trials.csv, summary.json ({context,
 // conditions: [summary]}) and rest_positions.png (the paper's Fig. 7), each atomically.
 // Returns the summary.

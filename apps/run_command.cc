@@ -181,8 +181,8 @@ int RunSuite(const RunOptions& o) {
     if (c.trace) WriteKickTrace(model, setup, c.condition, setup.Spec(c.condition, suite.seed, 0), dir.string());
     WriteFileAtomically((dir / kDoneMarker).string(), "");
     ++run;
-    std::fprintf(stderr, "%s%s [%d/%d] %s: %d kicks in %.1f s\n", tty ? "\r\033[K" : "", suite.name.c_str(), i + 1,
-                 n, c.condition.name.c_str(), suite.trials, elapsed() - t0);
+    std::fprintf(stderr, "%s%s [%d/%d] %s: %s\n", tty ? "\r\033[K" : "", suite.name.c_str(), i + 1, n,
+                 c.condition.name.c_str(), ThroughputNote(outcomes, elapsed() - t0).c_str());
   }
 
   // The suite's files, from the condition directories alone (so a resumed run writes what

@@ -1,0 +1,86 @@
+// Kick throughput (Release build): whole kick trials (fresh world, perturbations, the DMP kick
+// engine closed loop, until the ball rests), one trial per TBB task.
+//   BM_KickTrial          one trial per iteration on one thread: wall time per kick and the
+//                         real-time factor (simulated / wall seconds).
+//   BM_KickCondition/N    a 30-kick condition on N threads (the unit of the paper's tables):
+//                         wall time per condition, kicks per second, real-time factor.
+// The goal: a 30-kick condition in under 30 s of wall time on 2 cores.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "harness/trial.h"
+#include "kickstack/keyframe_kick.h"
+#include "kickstack/kick_engine.h"
+#include "robot_model/robot_model.h"
+
+namespace {
+
+namespace kb = kickbench;
+
+const kb::robot_model::RobotModel& Model() {
+  static const auto model = kb::robot_model::LoadRobotModel(kb::robot_model::DefaultSidecarPath());
+  return model;
+}
+
+const std::shared_ptr<const kb::kickstack::KickEngineResources>& Resources() {
+  static const auto resources = kb::kickstack::KickEngineResources::Create(
+      Model(), kb::kickstack::LoadKeyframeKick(kb::kickstack::DefaultKeyframeKickPath()));
+  return resources;
+}
+
+kb::harness::ControllerFactory DmpKickFactory() {
+  return [](const kb::robot_model::RobotModel&, const kb::harness::TrialSpec&,
+            const kb::harness::TrialContext& context) {
+    kb::kickstack::KickRequest r;
+    r.type = kb::kickstack::KickType::kDmp;
+    r.kick_leg = kb::robot_model::Side::kLeft;
+    r.p_WBall = context.p_WBall_perceived;
+    return std::make_unique<kb::kickstack::KickEngine>(Resources(), r);
+  };
+}
+
+std::vector<kb::harness::TrialSpec> Specs(int n) {
+  std::vector<kb::harness::TrialSpec> specs;
+  for (int i = 0; i < n; ++i) {
+    kb::harness::TrialSpec s;
+    s.condition = "dmp_left";
+    s.index = i;
+    s.seed = kb::harness::TrialSeed(1, s.condition, i);
+    s.p_WBall = Resources()->NominalBall(kb::robot_model::Side::kLeft);
+    specs.push_back(s);
+  }
+  return specs;
+}
+
+void BM_KickTrial(benchmark::State& state) {
+  const auto specs = Specs(8);
+  const auto factory = DmpKickFactory();
+  double simulated = 0;
+  int i = 0;
+  for (auto _ : state) {
+    const auto outcome = kb::harness::RunTrial(Model(), specs[i++ % specs.size()], factory);
+    simulated += outcome.sim_time;
+  }
+  state.counters["kicks_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
+  state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_KickTrial)->Unit(benchmark::kSecond)->UseRealTime()->MinTime(5.0);
+
+void BM_KickCondition(benchmark::State& state) {
+  const auto specs = Specs(30);
+  const auto factory = DmpKickFactory();
+  double simulated = 0;
+  for (auto _ : state) {
+    for (const auto& o : kb::harness::RunTrials(Model(), specs, factory, static_cast<int>(state.range(0)))) {
+      simulated += o.sim_time;
+    }
+  }
+  const double kicks = 30.0 * static_cast<double>(state.iterations());
+  state.counters["kicks_per_s"] = benchmark::Counter(kicks, benchmark::Counter::kIsRate);
+  state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_KickCondition)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+}  // namespace
