@@ -125,6 +125,12 @@ void KickEngine::Start(const ControllerInput& input) {
   zmp_middle_ = Eigen::Vector2d(p.zmp_target_m.x(), 0.5 * p_SKickZero_.y());
 }
 
+double KickEngine::ComHeight(double t) const {
+  const KickEngineParams& p = res_->params;
+  if (request_.type != KickType::kDmp) return com_height_;
+  return com_height_ - p.com_lowering_m * Smooth(t / p.weight_shift_duration_s);
+}
+
 Eigen::Vector2d KickEngine::ZmpReference(double t) const {
   const KickEngineParams& p = res_->params;
   if (t < p.weight_shift_duration_s) {
@@ -141,9 +147,14 @@ Eigen::VectorXd KickEngine::Step(const ControllerInput& input) {
   const double dt = model.actuation().control_period;
   if (state_ == State::kDone) return command_;
   if (state_ == State::kStart || state_ == State::kSettle) {
-    // Hold the pose the robot was placed in (its first measurement) while it settles.
+    // Hold the pose the robot was placed in (its first measurement) while it settles; the
+    // shared HipYawPitch motor gets the mean of the two joints' readings (no side preferred).
     if (state_ == State::kStart) {
-      command_ = model.EnforceCoupling(input.joint_angles);
+      command_ = input.joint_angles;
+      const int l = res_->balancer->leg(Side::kLeft).joint_index[0];
+      const int r = res_->balancer->leg(Side::kRight).joint_index[0];
+      command_[l] = command_[r] = 0.5 * (input.joint_angles[l] + input.joint_angles[r]);
+      command_ = model.EnforceCoupling(command_);
       state_ = State::kSettle;
     }
     if (settle_cycles_++ < static_cast<int>(std::lround(p.settle_duration_s / dt))) return command_;
@@ -287,7 +298,7 @@ Eigen::VectorXd KickEngine::Step(const ControllerInput& input) {
     const CartTableTarget2d next = p.zmp_feedback ? preview_->Step(est.p_SCom.head<2>(), est.p_SZmp, window)
                                                   : preview_->StepWithoutFeedback(window);
     const Eigen::Vector2d blended = next.com_m + p.com_blend * (com_target_.head<2>() - next.com_m);
-    com_target_ = Eigen::Vector3d(blended.x(), blended.y(), com_height_);
+    com_target_ = Eigen::Vector3d(blended.x(), blended.y(), ComHeight(t));
     trace_.zmp_reference = window.front();
   } else {
     // Key-frame kick: a smooth CoM shift over the support foot in the first phase, back to
@@ -298,7 +309,7 @@ Eigen::VectorXd KickEngine::Step(const ControllerInput& input) {
     } else {
       c = com_start_xy_ + Smooth(t / keyframe_shift_s) * (zmp_target_ - com_start_xy_);
     }
-    com_target_ = Eigen::Vector3d(c.x(), c.y(), com_height_);
+    com_target_ = Eigen::Vector3d(c.x(), c.y(), ComHeight(t));
     trace_.zmp_reference = c;
   }
 

@@ -7,6 +7,8 @@
 //                 linearly from the estimated ZMP to zmp_target over 1.4 s and the LQR
 //                 preview controller moves the CoM; the kick starts once the estimated CoM
 //                 is within 8 mm of the target (the stability gate; or after gate_timeout).
+//                 Meanwhile the CoM height target sinks by com_lowering (15 mm), so that the
+//                 kick leg stays bent.
 //                 Key-frame kick: the CoM follows a smooth (quintic) shift over the first
 //                 phase of the key-frame file, no ZMP feedback ("its own simpler balance").
 //   kick          DMP kick: the kick DMP (imitating the key-frame kick-foot trajectory) with
@@ -65,6 +67,13 @@ struct KickEngineParams {
   double return_tolerance_m = 0.008;
   double return_timeout_s = 2.0;        // after the return ramp
   double com_blend = 0.4;               // target = next + com_blend (previous - next)
+  // DMP kick: the CoM height target sinks smoothly by this much over the weight shift. At the
+  // start height (262 mm) the shifted torso (about 75 mm sideways and 38 mm forward of the
+  // support ankle) left the kick leg straight and short of its target, the lift then asked
+  // the knee for ~25 rad/s (servo limit 6.4), the toe dipped 13 deg and swung up to 13 mm
+  // forward into the ball. 15 mm keeps the kick knee at about 50 deg (docs/kick_engine.md,
+  // "The right-leg asymmetry"). The key-frame kick keeps its file's CoM.
+  double com_lowering_m = 0.015;
   // The preview controller's observer corrects its state with the estimated CoM and ZMP
   // (the paper). On the simulated robot the released measurement-noise weights
   // R0 = diag(0.1, 0.7) make that loop unstable (every kick fell in the weight shift: the
@@ -132,6 +141,7 @@ class KickEngine : public Controller {
   enum class State { kStart, kSettle, kWeightShift, kKick, kBackSwing, kLower, kReturn, kDone };
   void Start(const ControllerInput& input);
   Eigen::Vector2d ZmpReference(double t) const;  // at time t since the start (S)
+  double ComHeight(double t) const;              // CoM height target at time t (S)
   Eigen::Vector3d KickFootInK0();                // advances the kick-foot trajectory
   void Enter(State state);
 

@@ -157,10 +157,14 @@ Eigen::VectorXd ZmpEstimator::PredictJoints(const Eigen::VectorXd& q_measured) {
       predicted[i] = s.position_rad;
     }
   }
-  // Head and arms: the newest command is taken as reached (not modelled).
+  // Head and arms: the newest command is taken as reached (not modelled). Each leg keeps its
+  // own HipYawPitch: the two joints share one motor but not their load, and on the simulated
+  // robot they deflect differently (enforcing the coupling here put the left joint's angle
+  // into the right leg's chain, so a right-leg support was estimated with the kick leg's
+  // joint: docs/kick_engine.md, "The right-leg asymmetry").
   Eigen::VectorXd q = commands_.back();
   for (int i = 0; i < kNumLegJoints; ++i) q[leg_joint_index_[i]] = predicted[i];
-  return model_.EnforceCoupling(q);
+  return q;
 }
 
 ZmpEstimate ZmpEstimator::Update(const ZmpEstimatorInput& input) {

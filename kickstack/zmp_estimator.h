@@ -104,7 +104,7 @@ struct ZmpEstimate {
   Eigen::Vector2d a_STorso_xy = Eigen::Vector2d::Zero();      // filtered o''_xy, m/s^2
   TorsoTilt model_tilt;     // gamma: torso roll/pitch in S of the predicted q, foot flat
   TorsoTilt measured_tilt;  // phi
-  Eigen::VectorXd q_predicted;  // (num_joints), rad, coupling enforced
+  Eigen::VectorXd q_predicted;  // (num_joints), rad; each leg its own HipYawPitch
   Eigen::Isometry3d X_ST = Eigen::Isometry3d::Identity();  // torso in S (kModel or kImu)
 };
 

@@ -1,0 +1,182 @@
+// Left and right kicks are mirror images (docs/kick_engine.md, "The right-leg asymmetry").
+//
+// 1. The controller: a right-kick engine fed the mirror image of a left kick's sensor readings
+//    (L and R joints swapped, roll and yaw joints and the IMU's roll negated) commands the
+//    mirror image of the left kick's commands, cycle by cycle, exactly. The published NAO's
+//    ankle-pitch limits differ by 0.18 deg between the legs and the kick leg reaches them
+//    during the wind-up, so this test runs on a copy of the model with the right leg's limits
+//    set to the left's.
+// 2. On the simulated robot (no perturbations, no sensor noise, the default model) the two
+//    kicks touch the ball at the same moment at the same foot speed, and the kick leg is
+//    still bent when the swing starts. Before the fix the right kick grazed the ball during
+//    the lift (first contact at 2.66 s at 0.25 m/s, the left one at 2.95 s at 1.46 m/s).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "harness/trial.h"
+#include "kickstack/kick_engine.h"
+#include "robot_model/leg_ik.h"
+#include "tests/robot_model/test_util.h"
+
+namespace kickbench::harness {
+namespace {
+
+using robot_model::RobotModel;
+using robot_model::Side;
+
+// The mirror image (about the torso's x-z plane) of a configuration: L and R joints swap;
+// roll and yaw joints change sign (HipYawPitch does not: the right axis mirrors the left).
+Eigen::VectorXd MirrorJoints(const RobotModel& model, const Eigen::VectorXd& q) {
+  Eigen::VectorXd out(q.size());
+  for (int j = 0; j < model.num_joints(); ++j) {
+    std::string name = model.joints()[j].name;
+    if (name[0] == 'L' || name[0] == 'R') name[0] = name[0] == 'L' ? 'R' : 'L';
+    const bool flips = name.find("Roll") != std::string::npos ||
+                       (name.size() >= 3 && name.compare(name.size() - 3, 3, "Yaw") == 0);
+    out[model.JointIndex(name)] = flips ? -q[j] : q[j];
+  }
+  return out;
+}
+
+// The default model with the right ankle pitch limits of the left leg (mirror-symmetric
+// kinematics and limits).
+const RobotModel& SymmetricModel() {
+  static const RobotModel model = [] {
+    const std::string dir = robot_model::DefaultDataDir();
+    std::ifstream in(dir + "/nao_v5.urdf");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string urdf = text.str();
+    const std::string right = "lower=\"-1.1863\" upper=\"0.932006\"";
+    const size_t at = urdf.find(right);
+    EXPECT_NE(at, std::string::npos) << "the right ankle pitch limits moved";
+    if (at != std::string::npos) urdf.replace(at, right.size(), "lower=\"-1.18944\" upper=\"0.922581\"");
+    const std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("kick_symmetry_" + std::to_string(::getpid()) + ".urdf");
+    std::ofstream(path) << urdf;
+    RobotModel m = robot_model::LoadRobotModel(path.string(), robot_model::DefaultSidecarPath());
+    std::filesystem::remove(path);
+    return m;
+  }();
+  return model;
+}
+
+std::shared_ptr<const kickstack::KickEngineResources> Resources(const RobotModel& model) {
+  return kickstack::KickEngineResources::Create(
+      model, kickstack::LoadKeyframeKick(kickstack::DefaultKeyframeKickPath()));
+}
+
+TrialSpec NominalSpec(const kickstack::KickEngineResources& res, Side leg) {
+  TrialSpec s;
+  s.condition = "symmetry";
+  s.seed = 11;
+  s.p_WBall = res.NominalBall(leg);
+  s.perturbations = Perturbations{0, 0, 0, 0, 0, 0, 0, false};
+  return s;
+}
+
+ControllerFactory DmpKick(std::shared_ptr<const kickstack::KickEngineResources> res, Side leg) {
+  return [res, leg](const RobotModel&, const TrialSpec&, const TrialContext& context) {
+    kickstack::KickRequest r;
+    r.type = kickstack::KickType::kDmp;
+    r.kick_leg = leg;
+    r.p_WBall = context.p_WBall_perceived;
+    return std::make_unique<kickstack::KickEngine>(res, r);
+  };
+}
+
+TEST(KickSymmetry, RightEngineOnMirroredReadingsCommandsTheMirroredLeftKick) {
+  const RobotModel& model = SymmetricModel();
+  const auto res = Resources(model);
+  std::vector<kickstack::ControllerInput> inputs;
+  std::vector<Eigen::VectorXd> commands;
+  std::vector<std::string> phases;
+  const TrialSpec spec = NominalSpec(*res, Side::kLeft);
+  RunTrial(model, spec, DmpKick(res, Side::kLeft),
+           [&](const SimWorld&, const kickstack::Controller& c, const SensorReading& r,
+               const Eigen::VectorXd& command) {
+             kickstack::ControllerInput in;
+             in.time_s = r.time;
+             in.joint_angles = r.joint_angles;
+             in.torso_roll = r.torso_roll;
+             in.torso_pitch = r.torso_pitch;
+             in.gyro = r.gyro;
+             in.accel = r.accel;
+             inputs.push_back(in);
+             commands.push_back(command);
+             phases.push_back(c.Phase());
+           });
+  ASSERT_GT(inputs.size(), 300u);
+  EXPECT_EQ(phases.back(), "done");
+
+  kickstack::KickRequest right;
+  right.type = kickstack::KickType::kDmp;
+  right.kick_leg = Side::kRight;
+  right.p_WBall = Eigen::Vector2d(spec.p_WBall.x(), -spec.p_WBall.y());
+  kickstack::KickEngine engine(res, right);
+  double worst = 0.0;
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    kickstack::ControllerInput m = inputs[k];
+    m.joint_angles = MirrorJoints(model, inputs[k].joint_angles);
+    m.torso_roll = -inputs[k].torso_roll;
+    m.gyro = Eigen::Vector3d(-inputs[k].gyro.x(), inputs[k].gyro.y(), -inputs[k].gyro.z());
+    m.accel = Eigen::Vector3d(inputs[k].accel.x(), -inputs[k].accel.y(), inputs[k].accel.z());
+    const Eigen::VectorXd command = engine.Step(m);
+    ASSERT_EQ(engine.Phase(), phases[k]) << "cycle " << k;
+    const double d = (command - MirrorJoints(model, commands[k])).cwiseAbs().maxCoeff();
+    worst = std::max(worst, d);
+    ASSERT_LT(d, 1e-9) << "cycle " << k << " (" << phases[k] << ")";
+  }
+  std::printf("mirrored commands: largest difference %.2e rad over %zu cycles\n", worst, inputs.size());
+}
+
+TEST(KickSymmetry, LeftAndRightDmpKicksHitTheBallAlikeOnTheSimulatedRobot) {
+  const RobotModel& model = robot_model::testing::DefaultModel();
+  const auto res = Resources(model);
+  struct Run {
+    TrialOutcome outcome;
+    double kick_knee_at_swing = 1e9;  // smallest commanded kick knee before the lift, rad
+  };
+  auto run = [&](Side leg) {
+    Run r;
+    const int knee = robot_model::GetLegGeometry(model, leg).joint_index[3];
+    const double lift_s = 0.6;  // the demonstration's foot rises from 0.6 s of the kick on
+    double kick_start = -1;
+    r.outcome = RunTrial(model, NominalSpec(*res, leg), DmpKick(res, leg),
+                         [&](const SimWorld&, const kickstack::Controller& c, const SensorReading& s,
+                             const Eigen::VectorXd& command) {
+                           if (c.Phase() != "kick") return;
+                           if (kick_start < 0) kick_start = s.time;
+                           if (s.time - kick_start < lift_s) {
+                             r.kick_knee_at_swing = std::min(r.kick_knee_at_swing, command[knee]);
+                           }
+                         });
+    return r;
+  };
+  const Run left = run(Side::kLeft), right = run(Side::kRight);
+  for (const Run* r : {&left, &right}) {
+    std::printf("%s: contact %s at %.2f s, %.2f m/s, %.2f m; kick knee >= %.1f deg before the lift\n",
+                r->outcome.condition.c_str(), r->outcome.contact_link.c_str(), r->outcome.contact_time,
+                r->outcome.contact_link_speed, r->outcome.distance, r->kick_knee_at_swing * 180 / M_PI);
+    EXPECT_EQ(r->outcome.status, "ok");
+    // The weight shift lowers the CoM so that the kick leg stays bent (it used to reach
+    // straight, out of reach of its target, and the lift then outran the knee servo).
+    EXPECT_GT(r->kick_knee_at_swing, 30 * M_PI / 180);
+  }
+  EXPECT_EQ(left.outcome.contact_link, "LFoot");
+  EXPECT_EQ(right.outcome.contact_link, "RFoot");
+  EXPECT_NEAR(left.outcome.contact_time, right.outcome.contact_time, 0.02);
+  EXPECT_NEAR(left.outcome.contact_link_speed, right.outcome.contact_link_speed, 0.15);
+  EXPECT_GT(std::min(left.outcome.contact_link_speed, right.outcome.contact_link_speed), 1.0);
+}
+
+}  // namespace
+}  // namespace kickbench::harness
