@@ -36,6 +36,12 @@ struct Perturbations {
   Distribution rolling_deceleration = Distribution::Gaussian(0.10);  // relative deviation, per trial
   double worn_joint_probability = 0.0;    // chance that a leg joint responds after 40 ms
   bool sensor_noise = true;
+
+  // Every perturbation off, sensor noise too: the nominal trial.
+  static Perturbations None() {
+    const Distribution zero = Distribution::Gaussian(0.0);
+    return {zero, zero, zero, zero, zero, zero, 0.0, false};
+  }
 };
 
 // What the controller may know at the start of a trial: the perceived ball position (true
