@@ -5,7 +5,7 @@ BUILD      ?= build
 BUILD_TYPE ?= Release
 JOBS       ?= $(shell nproc)
 
-.PHONY: all deps configure build test experiments bench clean
+.PHONY: all deps configure build build-cli test experiments bench clean
 
 all: build
 
@@ -19,10 +19,15 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
+# Only the command line (the main job needs nothing else; tests and benchmarks are built by
+# `make test` and `make bench`).
+build-cli: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target kickbench
+
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
-experiments: build
+experiments: build-cli
 	@scripts/run_experiments.sh $(BUILD)
 
 bench: build
