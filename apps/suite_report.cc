@@ -57,8 +57,8 @@ std::string SuiteTableMarkdown(const Suite& suite, const std::vector<nlohmann::j
   for (size_t i = 0; i < suite.conditions.size(); ++i) {
     const SuiteCondition& c = suite.conditions[i];
     const nlohmann::json& s = summaries[i];
-    const std::string name = c.label == c.condition.name ? c.condition.name
-                                                         : c.condition.name + " (" + c.label + ")";
+    const std::string name = c.label == c.condition.name ? "`" + c.condition.name + "`"
+                                                         : c.label + " `" + c.condition.name + "`";
     md << "| " << name << " | ours | " << s["kicks"].get<int>() << " | " << s["falls"].get<int>() << " | ";
     if (s.contains("avg_distance_m")) {
       md << Format("%.2f m", s["avg_distance_m"].get<double>()) << " | "
