@@ -41,6 +41,20 @@ Eigen::Isometry3d Translation(const Eigen::Vector3d& p) {
 
 }  // namespace
 
+double LegReach(const robot_model::LegGeometry& leg, double knee_rad) {
+  const double l1 = leg.thigh_length, l2 = leg.tibia_length;
+  return std::sqrt(l1 * l1 + l2 * l2 + 2.0 * l1 * l2 * std::cos(knee_rad));
+}
+
+Eigen::Vector3d WithinReach(const robot_model::LegGeometry& leg, const Eigen::Vector3d& p_SHip,
+                            const Eigen::Vector3d& p_SSole, double reach) {
+  const Eigen::Vector3d up(0, 0, leg.foot_height);
+  const Eigen::Vector3d d = p_SSole + up - p_SHip;
+  const double n = d.norm();
+  if (n <= reach) return p_SSole;
+  return p_SHip + (reach / n) * d - up;
+}
+
 const char* KickTypeName(KickType type) { return type == KickType::kDmp ? "dmp" : "keyframe"; }
 
 std::shared_ptr<const KickEngineResources> KickEngineResources::Create(
@@ -330,6 +344,14 @@ Eigen::VectorXd KickEngine::Step(const ControllerInput& input) {
     }
     com_target_ = Eigen::Vector3d(c.x(), c.y(), ComHeight(t));
     trace_.zmp_reference = c;
+  }
+
+  // --- the swinging kick sole within the kick leg's reach (from last cycle's torso pose) ---
+  if (p.kick_min_knee_rad > 0 && has_X_ST_ && (state_ == State::kKick || state_ == State::kBackSwing)) {
+    const robot_model::LegGeometry& kick = res_->balancer->leg(request_.kick_leg);
+    const Eigen::Vector3d p_SSole = p_SKickZero_ + foot_K0_;
+    foot_K0_ = WithinReach(kick, X_ST_ * kick.p_THip, p_SSole, LegReach(kick, p.kick_min_knee_rad)) -
+               p_SKickZero_;
   }
 
   // --- whole body ---

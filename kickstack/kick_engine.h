@@ -91,9 +91,24 @@ struct KickEngineParams {
   // down into the floor by the goal's z offset (ball radius 32.5 mm against the demonstrated
   // 37 mm: -2.7 mm), which stretches the kick knee fully before the lift (docs/kick_engine.md).
   bool dmp_imitates_weight_shift = false;
+  // The kick-sole command is kept within the kick leg's reach: its ankle point at most
+  // LegReach(kick_min_knee_rad) from the kick hip (last cycle's torso pose). Beyond the reach
+  // the leg IK answers with the straight leg (knee 0); the 80 mm forward ball put the kick's
+  // end (goal plus the 3 cycles at the kick speed) ~40 mm beyond it, the knee command jumped
+  // to 0 within a cycle and stayed there into the back-swing (docs/kick_engine.md,
+  // "Reach"). <= 0: no limit.
+  double kick_min_knee_rad = 0.35;
   double foot_length_m = 0.085;         // ankle to the toe's kicking point (reference)
   double ball_radius_m = 0.0325;
 };
+
+// Hip-ankle distance of a leg with the knee bent by `knee_rad` (law of cosines), m.
+double LegReach(const robot_model::LegGeometry& leg, double knee_rad);
+
+// The sole position nearest to p_SSole (sole parallel to S) whose ankle point lies at most
+// `reach` from the hip p_SHip: the ankle is pulled towards the hip along their line.
+Eigen::Vector3d WithinReach(const robot_model::LegGeometry& leg, const Eigen::Vector3d& p_SHip,
+                            const Eigen::Vector3d& p_SSole, double reach);
 
 // What is shared: the model, the balancer, the preview gains, the learnt DMPs.
 struct KickEngineResources {
