@@ -16,6 +16,8 @@
 //                 its goal from the ball position and its goal velocity from the requested
 //                 kick speed; then the foot keeps moving at the kick speed for 3 cycles.
 //                 Key-frame kick: the Bezier phases of the file, goal shifted to the ball.
+//                 In kick and back_swing the kick-sole command is kept within the kick leg's
+//                 reach (ankle at most LegReach(kick_min_knee_rad) from the hip).
 //   back_swing    a DMP without forcing term brings the foot back above its start position,
 //                 5 mm above the ground (1.0 s).
 //   lower         the foot is put down (0.2 s).
