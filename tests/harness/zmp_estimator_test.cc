@@ -126,6 +126,22 @@ ErrorStats CompareWithCop(const std::vector<CycleRecord>& recs, size_t from, boo
   return s;
 }
 
+// The simulated robot's estimator (default tilt gain, towards the edge) and one with the
+// paper's printed sign of P, both reset to the reading q0 in the stand pose.
+struct TiltEstimators {
+  ZmpEstimator towards;
+  ZmpEstimator printed_sign;
+};
+TiltEstimators MakeTiltEstimators(const RobotModel& model, const Eigen::VectorXd& q0, const Eigen::VectorXd& stand) {
+  const ZmpEstimatorParams params = kickstack::SimulatedRobotZmpEstimatorParams(model);
+  ZmpEstimatorParams released = params;
+  released.tilt_gain_m_per_rad = kickstack::ReleasedTiltGain();
+  TiltEstimators e{ZmpEstimator(model, params), ZmpEstimator(model, released)};
+  e.towards.Reset(q0, stand);
+  e.printed_sign.Reset(q0, stand);
+  return e;
+}
+
 void PrintStats(const char* what, const ErrorStats& s) {
   std::printf("%s: %d cycles, estimate - CoP mean (%.2f, %.2f) mm, |error| RMS %.2f mm, "
               "95%% %.2f mm, max %.2f mm\n",
@@ -324,17 +340,11 @@ TEST(ZmpEstimatorSim, FreeTipOverTheHeelAugmentedEstimateNearerTheEdgeThanPlain)
   SimWorld world(model, config, 7);
   const Eigen::VectorXd stand = model.Pose("stand");
   world.PlaceRobotStanding(stand);
-  ZmpEstimatorParams params = kickstack::SimulatedRobotZmpEstimatorParams(model);
-  ZmpEstimator estimator(model, params);
-  ZmpEstimatorParams released = params;
-  released.tilt_gain_m_per_rad = kickstack::ReleasedTiltGain();
-  ZmpEstimator printed_sign(model, released);
-  ZmpEstimatorParams imu = params;
+  const Eigen::VectorXd q0 = world.ReadSensors().joint_angles;
+  auto [estimator, printed_sign] = MakeTiltEstimators(model, q0, stand);
+  ZmpEstimatorParams imu = kickstack::SimulatedRobotZmpEstimatorParams(model);
   imu.com_orientation = kickstack::ComOrientation::kImu;
   ZmpEstimator imu_com(model, imu);
-  const Eigen::VectorXd q0 = world.ReadSensors().joint_angles;
-  estimator.Reset(q0, stand);
-  printed_sign.Reset(q0, stand);
   imu_com.Reset(q0, stand);
 
   const int la = model.JointIndex("LAnklePitch"), ra = model.JointIndex("RAnklePitch");
@@ -449,14 +459,8 @@ TEST(ZmpEstimatorSim, FreeTipOverTheOuterEdgeAugmentedEstimateNearerTheEdgeThanP
   SimWorld world(model, config, 8);
   const Eigen::VectorXd stand = model.Pose("stand");
   world.PlaceRobotStanding(stand);
-  ZmpEstimatorParams params = kickstack::SimulatedRobotZmpEstimatorParams(model);
-  ZmpEstimator estimator(model, params);
-  ZmpEstimatorParams released = params;
-  released.tilt_gain_m_per_rad = kickstack::ReleasedTiltGain();
-  ZmpEstimator printed_sign(model, released);
   const Eigen::VectorXd q0 = world.ReadSensors().joint_angles;
-  estimator.Reset(q0, stand);
-  printed_sign.Reset(q0, stand);
+  auto [estimator, printed_sign] = MakeTiltEstimators(model, q0, stand);
   const int la = model.JointIndex("LAnkleRoll"), ra = model.JointIndex("RAnkleRoll");
   const auto recs = RunCycles(
       world, estimator, Side::kLeft, 700,
@@ -539,14 +543,8 @@ HandTiltResult RunHandTilt(const HandTilt& how, uint64_t seed) {
   SimWorld world(model, config, seed);
   const Eigen::VectorXd stand = model.Pose("stand");
   world.PlaceRobotStanding(stand);
-  ZmpEstimatorParams params = kickstack::SimulatedRobotZmpEstimatorParams(model);
-  ZmpEstimator estimator(model, params);
-  ZmpEstimatorParams released = params;
-  released.tilt_gain_m_per_rad = kickstack::ReleasedTiltGain();
-  ZmpEstimator printed_sign(model, released);
   const Eigen::VectorXd q0 = world.ReadSensors().joint_angles;
-  estimator.Reset(q0, stand);
-  printed_sign.Reset(q0, stand);
+  auto [estimator, printed_sign] = MakeTiltEstimators(model, q0, stand);
   // The hand: torque about the edge ~ F * 0.33 m; gains for a ~16 rad/s, well damped loop on
   // the robot's ~0.4 kg m^2 about the edge; the integral carries the gravity moment.
   constexpr double kP = 300, kD = 30, kI = 600;  // N/rad, N s/rad, N/(rad s)
