@@ -80,6 +80,21 @@ std::shared_ptr<const KickEngineResources> KickEngineResources::Create(
   r->back_swing_dmp = std::make_unique<DmpModel>(back, Eigen::MatrixXd::Zero(20, 3), zero, zero, zero,
                                                  zero, params.back_swing_duration_s);
   r->estimator = SimulatedRobotZmpEstimatorParams(model);
+  const Eigen::VectorXd q_stand = model.Pose("stand");
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    const robot_model::LegGeometry& leg = r->balancer->leg(side);
+    const double h = 1e-4;
+    const auto tilt = [&](int joint) {
+      Eigen::VectorXd q = q_stand;
+      q[leg.joint_index[joint]] += h;
+      return RollPitchOf(
+          robot_model::FramePose(model, robot_model::ComputeLinkPoses(model, q), leg.sole_frame).linear());
+    };
+    const TorsoTilt t0 = RollPitchOf(
+        robot_model::FramePose(model, robot_model::ComputeLinkPoses(model, q_stand), leg.sole_frame).linear());
+    r->sole_tilt_per_ankle_rad[static_cast<int>(side)] =
+        Eigen::Vector2d((tilt(5).roll_rad - t0.roll_rad) / h, (tilt(4).pitch_rad - t0.pitch_rad) / h);
+  }
   return r;
 }
 
@@ -365,6 +380,18 @@ Eigen::VectorXd KickEngine::Step(const ControllerInput& input) {
   const WholeBodyBalanceResult result = res_->balancer->Solve(wb);
   X_ST_ = result.X_ST;
   command_ = result.q;
+  if (p.sole_flat_gain > 0 && (state_ == State::kKick || state_ == State::kBackSwing ||
+                               state_ == State::kLower || state_ == State::kReturn)) {
+    // The support sole's tilt against the floor (IMU minus model) is turned back by the ankle.
+    const robot_model::LegGeometry& sup = res_->balancer->leg(support_);
+    const Eigen::Vector2d& d = res_->sole_tilt_per_ankle_rad[static_cast<int>(support_)];
+    const double roll = est.measured_tilt.roll_rad - est.model_tilt.roll_rad;
+    const double pitch = est.measured_tilt.pitch_rad - est.model_tilt.pitch_rad;
+    command_[sup.joint_index[5]] -= p.sole_flat_gain * roll / d.x();
+    command_[sup.joint_index[4]] -= p.sole_flat_gain * pitch / d.y();
+    command_ = model.ClampToLimits(command_);
+    trace_.sole_tilt = TorsoTilt{roll, pitch};
+  }
   estimator_.RecordCommand(command_);
 
   trace_.zmp_estimate = est.p_SZmp;

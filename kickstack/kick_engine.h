@@ -27,8 +27,10 @@
 //   done          the last command is held.
 // Every cycle the CoM target (support-sole frame S) and the kick-sole pose (S) go through the
 // whole-body balance (torso translation and rotation with the analytic leg IK) to the joint
-// command. The estimated ZMP (motor-model prediction + FK + IMU, zmp_estimator.h) feeds the
-// preview controller's observer.
+// command; on one leg (kick to return) the support ankle's roll and pitch are then turned
+// against the support sole's tilt on the floor, IMU tilt minus model tilt (sole_flat_gain).
+// The estimated ZMP (motor-model prediction + FK + IMU, zmp_estimator.h) feeds the preview
+// controller's observer.
 //
 // Frames: W the robot's start frame (the torso's ground projection at the start, x forward),
 // S the support sole, K0 the kick-zero frame (the kick foot's start, parallel to S).
@@ -36,6 +38,7 @@
 // trial's controller (not thread-safe).
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 
@@ -102,6 +105,15 @@ struct KickEngineParams {
   double kick_min_knee_rad = 0.35;
   double foot_length_m = 0.085;         // ankle to the toe's kicking point (reference)
   double ball_radius_m = 0.0325;
+  // Sole-flat ankle correction on one leg (kick, back_swing, lower, return; issue 7). The
+  // support sole's tilt against the floor is estimated as the IMU's torso tilt minus the
+  // model's (torso in S of the predicted q, foot flat): alpha = phi - gamma (roll, pitch,
+  // small angles). The support ankle's roll and pitch commands are turned against it,
+  // dq = -gain alpha / (d sole tilt / d q), the derivative from the FK at the "stand" pose,
+  // so that the sole is pushed back flat onto the floor (cf. B-Human's ankle balance from
+  // gyro feedback). 0: off. 1 (default: the estimated tilt fully turned back): the suite's
+  // reduced-speed falls 2 + 2 -> 0 + 0 (docs/kick_engine.md, "Sole-flat correction").
+  double sole_flat_gain = 1.0;
 };
 
 // Hip-ankle distance of a leg with the knee bent by `knee_rad` (law of cosines), m.
@@ -126,6 +138,9 @@ struct KickEngineResources {
   std::unique_ptr<DmpModel> kick_dmp;        // imitates the key-frame kick-foot trajectory
   std::unique_ptr<DmpModel> back_swing_dmp;  // no forcing term
   ZmpEstimatorParams estimator;
+  // d (sole roll in T) / d AnkleRoll and d (sole pitch in T) / d AnklePitch at the "stand"
+  // pose, index by Side (the sole-flat correction's sign and scale).
+  std::array<Eigen::Vector2d, 2> sole_tilt_per_ankle_rad{Eigen::Vector2d::Ones(), Eigen::Vector2d::Ones()};
 
   // The nominal ball position (frame W, the robot standing in the "stand" pose with its torso
   // above the origin) for a kick with `leg`: where the demonstrated kick-foot trajectory ends
@@ -150,6 +165,7 @@ struct KickEngineTrace {
   Eigen::Vector3d com_estimate = Eigen::Vector3d::Zero();
   Eigen::Vector3d kick_foot = Eigen::Vector3d::Zero();  // kick sole position in S
   TorsoTilt torso_command;  // torso roll and pitch in S of the command (whole-body balance)
+  TorsoTilt sole_tilt;      // the support sole's estimated tilt against the floor (sole-flat correction)
 };
 
 class KickEngine : public Controller {
