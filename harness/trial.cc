@@ -92,6 +92,17 @@ double DistanceOutsideConvexHull(std::vector<Eigen::Vector2d> pts, const Eigen::
   return inside ? 0.0 : d;
 }
 
+kickstack::ControllerInput ToControllerInput(const SensorReading& reading) {
+  kickstack::ControllerInput in;
+  in.time_s = reading.time;
+  in.joint_angles = reading.joint_angles;
+  in.torso_roll = reading.torso_roll;
+  in.torso_pitch = reading.torso_pitch;
+  in.gyro = reading.gyro;
+  in.accel = reading.accel;
+  return in;
+}
+
 uint64_t TrialSeed(uint64_t suite_seed, const std::string& condition, int index) {
   return DeriveSeed(DeriveSeed(suite_seed, condition), static_cast<uint64_t>(index));
 }
@@ -150,14 +161,7 @@ TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spe
   bool ended = false;
   for (int k = 0; k < max_cycles && !ended; ++k) {
     const SensorReading reading = world.ReadSensors();
-    kickstack::ControllerInput in;
-    in.time_s = reading.time;
-    in.joint_angles = reading.joint_angles;
-    in.torso_roll = reading.torso_roll;
-    in.torso_pitch = reading.torso_pitch;
-    in.gyro = reading.gyro;
-    in.accel = reading.accel;
-    const Eigen::VectorXd command = controller->Step(in);
+    const Eigen::VectorXd command = controller->Step(ToControllerInput(reading));
     world.StepControlCycle(command);
     if (observer) observer(world, *controller, reading, command);
     if (out.motion_end_time < 0 && controller->Done()) out.motion_end_time = world.time();

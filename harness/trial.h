@@ -83,6 +83,9 @@ struct TrialOutcome {
   double sim_time = 0.0;                    // s, simulated
 };
 
+// What the controller gets of a sensor reading (every control cycle).
+kickstack::ControllerInput ToControllerInput(const SensorReading& reading);
+
 // The seed of trial `index` of `condition` in a suite seeded with `suite_seed`.
 uint64_t TrialSeed(uint64_t suite_seed, const std::string& condition, int index);
 

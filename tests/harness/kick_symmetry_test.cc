@@ -103,14 +103,7 @@ TEST(KickSymmetry, RightEngineOnMirroredReadingsCommandsTheMirroredLeftKick) {
   RunTrial(model, spec, DmpKick(res, Side::kLeft),
            [&](const SimWorld&, const kickstack::Controller& c, const SensorReading& r,
                const Eigen::VectorXd& command) {
-             kickstack::ControllerInput in;
-             in.time_s = r.time;
-             in.joint_angles = r.joint_angles;
-             in.torso_roll = r.torso_roll;
-             in.torso_pitch = r.torso_pitch;
-             in.gyro = r.gyro;
-             in.accel = r.accel;
-             inputs.push_back(in);
+             inputs.push_back(ToControllerInput(r));
              commands.push_back(command);
              phases.push_back(c.Phase());
            });
