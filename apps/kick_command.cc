@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -37,6 +38,7 @@ struct KickOptions {
   int trace_trial = -1;  // -1: not given (trial 0 with --trace)
   bool json = false;
   std::string robot;
+  std::string name;  // condition name (seeds); default <kick>_<leg>
 };
 
 int RunKick(const KickOptions& o) {
@@ -45,7 +47,11 @@ int RunKick(const KickOptions& o) {
   condition.leg = ParseLeg("--leg", o.leg);
   condition.ball_offset = ParsePair("--ball-offset-mm", o.ball_offset_mm) * 1e-3;
   condition.speed_fraction = o.speed_fraction;
-  condition.name = std::string(kickstack::KickTypeName(condition.kick)) + "_" + o.leg;
+  condition.name = o.name.empty() ? std::string(kickstack::KickTypeName(condition.kick)) + "_" + o.leg : o.name;
+  static const std::regex kName("[A-Za-z0-9_-]{1,64}");
+  if (!std::regex_match(condition.name, kName)) {
+    throw std::invalid_argument("option --name: expected 1-64 letters, digits, '_' or '-', got '" + condition.name + "'");
+  }
   if (o.trials < 1 || o.trials > 100000) {
     throw std::invalid_argument("option --trials: expected a count in [1, 100000], got " + std::to_string(o.trials));
   }
@@ -108,6 +114,9 @@ void RegisterKickCommand(CLI::App& app, CommandRegistry& registry) {
       ->check(CLI::NonNegativeNumber);
   kick->add_flag("--json", o->json, "Print summary.json on stdout");
   kick->add_option("--robot", o->robot, "Robot sidecar TOML (default: the NAO V5 in robot_model/data)");
+  kick->add_option("--name", o->name,
+                   "Condition name, which the trial seeds derive from (default <kick>_<leg>; a suite "
+                   "condition's name replays its trials)");
   registry.Add(kick, [o] { return RunKick(*o); });
 }
 
