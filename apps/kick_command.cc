@@ -9,7 +9,6 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <regex>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -48,8 +47,7 @@ int RunKick(const KickOptions& o) {
   condition.ball_offset = ParsePair("--ball-offset-mm", o.ball_offset_mm) * 1e-3;
   condition.speed_fraction = o.speed_fraction;
   condition.name = o.name.empty() ? std::string(kickstack::KickTypeName(condition.kick)) + "_" + o.leg : o.name;
-  static const std::regex kName("[A-Za-z0-9_-]{1,64}");
-  if (!std::regex_match(condition.name, kName)) {
+  if (!IsValidConditionName(condition.name)) {
     throw std::invalid_argument("option --name: expected 1-64 letters, digits, '_' or '-', got '" + condition.name + "'");
   }
   if (o.trials < 1 || o.trials > 100000) {

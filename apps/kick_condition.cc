@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -12,6 +13,11 @@
 #include "stats/kick_statistics.h"
 
 namespace kickbench::apps {
+
+bool IsValidConditionName(const std::string& name) {
+  static const std::regex kName("[A-Za-z0-9_-]{1,64}");
+  return std::regex_match(name, kName);
+}
 
 kickstack::KickType ParseKickType(const std::string& option, const std::string& value) {
   if (value == "dmp") return kickstack::KickType::kDmp;

@@ -26,6 +26,10 @@ struct KickCondition {
   harness::Perturbations perturbations;
 };
 
+// A condition name names a directory and a CSV cell, and seeds the trials: 1-64 letters,
+// digits, '_' or '-'.
+bool IsValidConditionName(const std::string& name);
+
 kickstack::KickType ParseKickType(const std::string& option, const std::string& value);
 robot_model::Side ParseLeg(const std::string& option, const std::string& value);
 

@@ -73,29 +73,6 @@ struct MotorFitOptions {
   bool fixed_rest = false;
 };
 
-// FNV-1a, 64 bit: identifies the input file in the context block.
-std::string Fnv1a64(const std::string& bytes) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char buffer[24];
-  std::snprintf(buffer, sizeof(buffer), "%016llx", static_cast<unsigned long long>(h));
-  return buffer;
-}
-
-std::string ReadInput(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw std::invalid_argument("step responses " + path +
-                                ": expected a readable file, could not open it");
-  }
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string Format(const char* format, double value) {
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), format, value);
@@ -136,7 +113,7 @@ rm::MotorIdentificationOptions ToIdentificationOptions(const MotorFitOptions& o)
 
 int RunMotorFit(const MotorFitOptions& o) {
   const rm::MotorIdentificationOptions options = ToIdentificationOptions(o);
-  const std::string text = ReadInput(o.steps_file);
+  const std::string text = ReadFileOrThrow(o.steps_file, "step responses");
   rm::StepResponseReadOptions read_options;
   read_options.period_s = options.discretisation.period_s;
   read_options.min_samples = std::max(10, options.skip_samples + 3);
@@ -156,7 +133,7 @@ int RunMotorFit(const MotorFitOptions& o) {
                                 Format("%g", options.decay) + ", gain " +
                                 (options.fit_gain ? "fitted" : "fixed at 1") + ", rest angle " +
                                 (options.fit_rest_position ? "fitted" : "mean of skipped samples");
-  const std::string input_hash = Fnv1a64(text);
+  const std::string input_hash = ContentHash(text);
   // The fit uses no random numbers: seed 0.
   json context = ContextBlock(1, 0);
   context["program"] = "kickbench motor fit";

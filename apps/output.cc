@@ -33,6 +33,25 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
   }
 }
 
+std::string ReadFileOrThrow(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(what + " " + path + ": expected a readable file, could not open it");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string ContentHash(std::string_view bytes) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buffer[24];
+  std::snprintf(buffer, sizeof(buffer), "%016llx", static_cast<unsigned long long>(h));
+  return buffer;
+}
+
 nlohmann::json ContextBlock(int threads, uint64_t seed) {
   char host[256] = "unknown";
   ::gethostname(host, sizeof host - 1);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -15,6 +16,14 @@ namespace kickbench::apps {
 // a reader never sees a half-written file. Creates missing parent directories. Throws
 // std::invalid_argument naming the path on failure.
 void WriteFileAtomically(const std::string& path, const std::string& content);
+
+// The bytes of the file at `path`; throws std::invalid_argument "<what> <path>: expected a
+// readable file, could not open it" otherwise.
+std::string ReadFileOrThrow(const std::string& path, const std::string& what);
+
+// 16 hex digits of the 64-bit FNV-1a hash of `bytes`: identifies an input (a suite, a step
+// response file, the binary) in result files.
+std::string ContentHash(std::string_view bytes);
 
 // Context block: code version, build type, host, threads, seed, date (UTC, ISO 8601).
 nlohmann::json ContextBlock(int threads, uint64_t seed);

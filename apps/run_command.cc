@@ -28,7 +28,6 @@
 #include "apps/output.h"
 #include "apps/suite.h"
 #include "apps/suite_report.h"
-#include "harness/random.h"
 #include "kickstack/keyframe_kick.h"
 #include "stats/csv_table.h"
 
@@ -74,35 +73,23 @@ void PrintPlan(const Suite& suite) {
   }
 }
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument("cannot read " + path.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string Hex(uint64_t x) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(x));
-  return buf;
-}
+std::string ReadFile(const fs::path& path) { return ReadFileOrThrow(path.string(), "result file"); }
 
 // What the results depend on besides the suite: this binary and the data files it reads at
 // run time (the robot description, the key-frame kick).
 nlohmann::json Manifest(const Suite& suite, const std::string& robot_sidecar) {
-  uint64_t data = 0;
+  std::string data;  // every data file's name and bytes, in order
   for (const fs::path& dir : {fs::path(robot_sidecar).parent_path(), kickstack::DefaultKeyframeKickPath().parent_path()}) {
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(dir)) {
       if (e.is_regular_file()) files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());
-    for (const fs::path& f : files) data = harness::DeriveSeed(data, f.filename().string() + ReadFile(f));
+    for (const fs::path& f : files) data += f.filename().string() + '\0' + ReadFile(f);
   }
   return {{"suite_hash", suite.hash},
-          {"binary_hash", Hex(harness::DeriveSeed(0, ReadFile("/proc/self/exe")))},
-          {"data_hash", Hex(data)},
+          {"binary_hash", ContentHash(ReadFile("/proc/self/exe"))},
+          {"data_hash", ContentHash(data)},
           {"robot", robot_sidecar}};
 }
 

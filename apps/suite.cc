@@ -4,12 +4,11 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
-#include "harness/random.h"
+#include "apps/output.h"
 #include "robot_model/toml_reader.h"
 
 namespace kickbench::apps {
@@ -147,8 +146,7 @@ ReferenceValues ReadReference(const TomlTableReader& r) {
 }
 
 void CheckName(const TomlTableReader& t, const std::string& key, const std::string& value) {
-  static const std::regex kName("[A-Za-z0-9_-]{1,64}");
-  if (!std::regex_match(value, kName)) {
+  if (!IsValidConditionName(value)) {
     t.Fail(key, "a name of 1-64 letters, digits, '_' or '-' (it names a directory)");
   }
 }
@@ -162,10 +160,7 @@ Suite ParseSuite(const std::string& text, const std::string& source) {
 
   Suite suite;
   suite.path = source;
-  char hash[17];
-  std::snprintf(hash, sizeof hash, "%016llx",
-                static_cast<unsigned long long>(harness::DeriveSeed(0, std::string_view(text))));
-  suite.hash = hash;
+  suite.hash = ContentHash(text);
 
   const TomlTableReader head = top.Table("suite");
   head.RejectUnknown({"name", "title", "trials", "seed", "reference"});
@@ -227,12 +222,6 @@ Suite ParseSuite(const std::string& text, const std::string& source) {
   return suite;
 }
 
-Suite LoadSuite(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument("suite " + path + ": cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseSuite(text.str(), path);
-}
+Suite LoadSuite(const std::string& path) { return ParseSuite(ReadFileOrThrow(path, "suite"), path); }
 
 }  // namespace kickbench::apps

@@ -52,7 +52,7 @@ struct SuiteComparison {
 
 struct Suite {
   std::string path;    // as given
-  std::string hash;    // 16 hex digits, FNV-1a + SplitMix64 of the file's bytes
+  std::string hash;    // ContentHash of the file's bytes (16 hex digits, FNV-1a)
   std::string name;    // [A-Za-z0-9_-]+, the default output directory results/<name>
   std::string title;
   std::string reference;  // where the reference values come from ("" if none)
