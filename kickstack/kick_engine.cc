@@ -55,6 +55,20 @@ Eigen::Vector3d WithinReach(const robot_model::LegGeometry& leg, const Eigen::Ve
   return p_SHip + (reach / n) * d - up;
 }
 
+Eigen::VectorXd PacedStep(const robot_model::RobotModel& model, const Eigen::VectorXd& previous,
+                          const Eigen::VectorXd& target, const std::vector<int>& joints,
+                          double fraction, double dt) {
+  double scale = 1.0;
+  for (int i : joints) {
+    const double step = std::abs(target[i] - previous[i]);
+    const double allowed = fraction * model.joints()[i].actuator.velocity_limit * dt;
+    if (step > allowed) scale = std::min(scale, allowed / step);
+  }
+  Eigen::VectorXd q = target;
+  for (int i : joints) q[i] = previous[i] + scale * (target[i] - previous[i]);
+  return q;
+}
+
 const char* KickTypeName(KickType type) { return type == KickType::kDmp ? "dmp" : "keyframe"; }
 
 std::shared_ptr<const KickEngineResources> KickEngineResources::Create(
@@ -379,7 +393,15 @@ Eigen::VectorXd KickEngine::Step(const ControllerInput& input) {
   wb.X_ST_initial = X_ST_;
   const WholeBodyBalanceResult result = res_->balancer->Solve(wb);
   X_ST_ = result.X_ST;
+  const Eigen::VectorXd previous = command_;
   command_ = result.q;
+  if (dmp_kick && p.swing_speed_fraction > 0 && previous.size() == command_.size() &&
+      (state_ == State::kKick || state_ == State::kBackSwing || state_ == State::kLower)) {
+    // HipYawPitch (index 0) is shared with the support leg and left alone.
+    const robot_model::LegGeometry& kick = res_->balancer->leg(request_.kick_leg);
+    const std::vector<int> joints(kick.joint_index.begin() + 1, kick.joint_index.end());
+    command_ = PacedStep(model, previous, command_, joints, p.swing_speed_fraction, dt);
+  }
   if (p.sole_flat_gain > 0 && (state_ == State::kKick || state_ == State::kBackSwing ||
                                state_ == State::kLower || state_ == State::kReturn)) {
     // The support sole's tilt against the floor (IMU minus model) is turned back by the ankle.

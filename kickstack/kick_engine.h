@@ -18,6 +18,8 @@
 //                 Key-frame kick: the Bezier phases of the file, goal shifted to the ball.
 //                 In kick and back_swing the kick-sole command is kept within the kick leg's
 //                 reach (ankle at most LegReach(kick_min_knee_rad) from the hip).
+//                 DMP kick, kick to lower: the kick leg's joint command is servo-paced, no
+//                 joint asked for more than swing_speed_fraction x its servo's speed.
 //   back_swing    a DMP without forcing term brings the foot back above its start position,
 //                 5 mm above the ground (1.0 s).
 //   lower         the foot is put down (0.2 s).
@@ -41,6 +43,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -114,6 +117,18 @@ struct KickEngineParams {
   // gyro feedback). 0: off. 1 (default: the estimated tilt fully turned back): the suite's
   // reduced-speed falls 2 + 2 -> 0 + 0 (docs/kick_engine.md, "Sole-flat correction").
   double sole_flat_gain = 1.0;
+  // Servo-paced swing (DMP kick; issue 7). In kick, back_swing and lower, one cycle's change
+  // of the kick leg's command (HipRoll to AnkleRoll) is scaled down as a whole when a joint
+  // would be asked to move faster than swing_speed_fraction x its servo's no-load speed, so
+  // that the joints keep to the commanded path (same direction in joint space) instead of
+  // each running at its own limit. Unpaced, the forward swing asked the hip for ~17 rad/s
+  // (limit 6.4): the knee extended early while the hip was still back, the toe (pitched down
+  // by the lagging ankle) struck the floor behind the ball and 2 of 30 seed-2 full-speed
+  // kicks fell. 1.5 (the servo runs at its limit, the command leads it by a bounded amount):
+  // 0 falls in both seeds' suites; 1.25 halves the distance (2.8 -> 1.7 m), 2.0 had 1 fall
+  // (docs/kick_engine.md, "Servo-paced swing"). The key-frame kick is not paced (its
+  // distance fell from 2.9 to 1.8 m). <= 0: off.
+  double swing_speed_fraction = 1.5;
 };
 
 // Hip-ankle distance of a leg with the knee bent by `knee_rad` (law of cosines), m.
@@ -123,6 +138,13 @@ double LegReach(const robot_model::LegGeometry& leg, double knee_rad);
 // `reach` from the hip p_SHip: the ankle is pulled towards the hip along their line.
 Eigen::Vector3d WithinReach(const robot_model::LegGeometry& leg, const Eigen::Vector3d& p_SHip,
                             const Eigen::Vector3d& p_SSole, double reach);
+
+// The servo-paced step (swing_speed_fraction): the change from `previous` to `target` of the
+// joints `joints` scaled down as a whole, so that none moves more than `fraction` x its
+// servo's no-load speed x `dt`; the other joints are `target`'s.
+Eigen::VectorXd PacedStep(const robot_model::RobotModel& model, const Eigen::VectorXd& previous,
+                          const Eigen::VectorXd& target, const std::vector<int>& joints,
+                          double fraction, double dt);
 
 // What is shared: the model, the balancer, the preview gains, the learnt DMPs.
 struct KickEngineResources {

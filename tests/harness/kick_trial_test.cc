@@ -44,9 +44,9 @@ TEST(KickTrial, DmpKickHitsTheBallWithTheKickFootWithoutFalling) {
               o.contact_time, o.contact_link_speed);
   EXPECT_EQ(o.status, "ok");
   EXPECT_EQ(o.contact_link, "LFoot");
-  // This seed's ball lies 8 mm further than nominal and the foot grazes it during the fast
-  // lift (servo lag swings the foot forward), so the kick is weak: the statistics of 30
-  // kicks are an experiment (docs/kick_engine.md), here only that the ball went forward.
+  // This seed's ball lies 5 mm further than nominal and the lagging foot meets it late in the
+  // swing (0.92 m/s), so the kick is weak (1.37 m): the statistics of 30 kicks are an
+  // experiment (docs/kick_engine.md), here only that the ball went forward.
   EXPECT_GT(o.distance, 0.2);
   EXPECT_LT(std::abs(o.angle), 20 * M_PI / 180);
   EXPECT_GT(o.motion_end_time, 0.0);

@@ -1,0 +1,85 @@
+// The servo-paced swing of the DMP kick (KickEngineParams::swing_speed_fraction), closed loop:
+// the kick that fell without it (trial 13 of the full-speed condition with suite seed 2, the
+// built-in perturbations: its fast hip servo follows the wind-up deep, the unpaced forward
+// swing then drives the toe into the floor behind the ball) stays up with it, and no kick-leg
+// joint is commanded faster than the allowed fraction of its servo speed.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "harness/trial.h"
+#include "kickstack/kick_engine.h"
+#include "robot_model/leg_ik.h"
+#include "tests/robot_model/test_util.h"
+
+namespace kickbench::harness {
+namespace {
+
+using robot_model::testing::DefaultModel;
+
+struct SwingRun {
+  TrialOutcome outcome;
+  double worst_speed_ratio = 0.0;  // largest kick-leg |command step| / (limit dt) in the swing
+};
+
+SwingRun RunFullSpeedSeed2Trial13(double swing_speed_fraction) {
+  const robot_model::RobotModel& model = DefaultModel();
+  kickstack::KickEngineParams params;
+  params.swing_speed_fraction = swing_speed_fraction;
+  const auto resources = kickstack::KickEngineResources::Create(
+      model, kickstack::LoadKeyframeKick(kickstack::DefaultKeyframeKickPath()), params);
+  TrialSpec spec;  // as `kickbench kick --kick dmp --leg left --name full_speed --seed 2` builds it
+  spec.condition = "full_speed";
+  spec.index = 13;
+  spec.seed = TrialSeed(2, spec.condition, spec.index);
+  spec.p_WBall = resources->NominalBall(robot_model::Side::kLeft);
+  const ControllerFactory factory = [resources](const robot_model::RobotModel&, const TrialSpec&,
+                                                const TrialContext& context) {
+    kickstack::KickRequest r;
+    r.type = kickstack::KickType::kDmp;
+    r.kick_leg = robot_model::Side::kLeft;
+    r.p_WBall = context.p_WBall_perceived;
+    return std::make_unique<kickstack::KickEngine>(resources, r);
+  };
+  const robot_model::LegGeometry leg = robot_model::GetLegGeometry(model, robot_model::Side::kLeft);
+  const double dt = model.actuation().control_period;
+  SwingRun run;
+  Eigen::VectorXd previous;
+  std::string previous_phase;
+  run.outcome = RunTrial(model, spec, factory,
+                         [&](const SimWorld&, const kickstack::Controller& c, const SensorReading&,
+                             const Eigen::VectorXd& command) {
+                           const std::string phase = c.Phase();
+                           // Steps within the swing (both cycles in kick, back_swing or lower).
+                           const bool swing = [](const std::string& s) {
+                             return s == "kick" || s == "back_swing" || s == "lower";
+                           }(phase) && (previous_phase == "kick" || previous_phase == "back_swing" ||
+                                        previous_phase == "lower");
+                           if (swing) {
+                             for (int j = 1; j < 6; ++j) {
+                               const int i = leg.joint_index[j];
+                               const double limit = model.joints()[i].actuator.velocity_limit * dt;
+                               run.worst_speed_ratio = std::max(run.worst_speed_ratio,
+                                                                std::abs(command[i] - previous[i]) / limit);
+                             }
+                           }
+                           previous = command;
+                           previous_phase = phase;
+                         });
+  return run;
+}
+
+TEST(SwingPace, TheSeed2KickThatFellUnpacedStaysUpPaced) {
+  const SwingRun unpaced = RunFullSpeedSeed2Trial13(0.0);
+  const SwingRun paced = RunFullSpeedSeed2Trial13(kickstack::KickEngineParams{}.swing_speed_fraction);
+  std::printf("unpaced: %s fell %d, fastest step %.2f x servo speed; paced: %s fell %d, %.2f x\n",
+              unpaced.outcome.status.c_str(), unpaced.outcome.fell, unpaced.worst_speed_ratio,
+              paced.outcome.status.c_str(), paced.outcome.fell, paced.worst_speed_ratio);
+  EXPECT_TRUE(unpaced.outcome.fell);
+  EXPECT_GT(unpaced.worst_speed_ratio, 2.0);
+  EXPECT_FALSE(paced.outcome.fell);
+  EXPECT_LE(paced.worst_speed_ratio, kickstack::KickEngineParams{}.swing_speed_fraction + 1e-9);
+}
+
+}  // namespace
+}  // namespace kickbench::harness
