@@ -3,7 +3,6 @@
 
 #include <array>
 #include <charconv>
-#include <cmath>
 #include <fstream>
 #include <ostream>
 #include <sstream>
@@ -12,40 +11,10 @@
 
 #include <toml++/toml.h>
 
+#include "robot_model/toml_reader.h"
+
 namespace kickbench::robot_model {
 namespace {
-
-std::string Where(const std::string& source, const toml::node& node) {
-  const auto line = node.source().begin.line;
-  return line > 0 ? source + ":" + std::to_string(line) : source;
-}
-
-std::string TypeName(const toml::node& node) {
-  switch (node.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    default: return "a date/time";
-  }
-}
-
-double PositiveNumber(const toml::node& node, const std::string& key, const std::string& source) {
-  if (!node.is_floating_point() && !node.is_integer()) {
-    throw std::invalid_argument(Where(source, node) + ": key '" + key +
-                                "': expected a number > 0, got " + TypeName(node));
-  }
-  const double value = node.value<double>().value();
-  if (!std::isfinite(value) || !(value > 0.0)) {
-    std::ostringstream s;
-    s << value;
-    throw std::invalid_argument(Where(source, node) + ": key '" + key +
-                                "': expected a number > 0, got " + s.str());
-  }
-  return value;
-}
 
 std::string TomlNumber(double value) {
   std::array<char, 64> buffer{};
@@ -58,89 +27,35 @@ std::string TomlNumber(double value) {
 }  // namespace
 
 Pt2ParameterSet ParsePt2Toml(const std::string& text, const std::string& source) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    const auto line = e.source().begin.line;
-    throw std::invalid_argument(source + ":" + std::to_string(line) + ": invalid TOML: " +
-                                std::string(e.description()));
+  const toml::table root = ParseTomlText(text, source);
+  const TomlTableReader top(source, root);
+  if (!top.Has("pt2") || !top.Node("pt2").is_table()) {
+    top.Fail("pt2", "a [pt2] table with one [pt2.<joint>] table per joint");
   }
-  const toml::node* pt2_node = root.get("pt2");
-  if (pt2_node == nullptr) {
-    throw std::invalid_argument(source + ": expected a [pt2] table with one [pt2.<joint>] "
-                                "table per joint, got none");
-  }
-  const toml::table* pt2 = pt2_node->as_table();
-  if (pt2 == nullptr) {
-    throw std::invalid_argument(Where(source, *pt2_node) + ": key 'pt2': expected a table, got " +
-                                TypeName(*pt2_node));
-  }
+  const TomlTableReader pt2 = top.Table("pt2");
   Pt2ParameterSet set;
-  for (auto&& [key, node] : *pt2) {
+  if (pt2.Has("period_s")) set.discretisation.period_s = pt2.PositiveNumber("period_s");
+  if (pt2.Has("substeps")) set.discretisation.substeps = static_cast<int>(pt2.Integer("substeps", 1, 10000));
+  if (pt2.Has("velocity_limit")) {
+    set.discretisation.velocity_limit = ParseVelocityLimit(
+        pt2.Choice("velocity_limit", {"symmetric", "positive_only"}), pt2.Dotted("velocity_limit"));
+  }
+  for (auto&& [key, node] : pt2.table()) {
     const std::string name(key.str());
-    const std::string full = "pt2." + name;
-    if (name == "period_s") {
-      set.discretisation.period_s = PositiveNumber(node, full, source);
-    } else if (name == "substeps") {
-      const auto value = node.value<int64_t>();
-      if (!node.is_integer() || *value < 1 || *value > 10000) {
-        throw std::invalid_argument(Where(source, node) + ": key '" + full +
-                                    "': expected an integer in [1, 10000], got " +
-                                    (node.is_integer() ? std::to_string(*value) : TypeName(node)));
-      }
-      set.discretisation.substeps = static_cast<int>(*value);
-    } else if (name == "velocity_limit") {
-      if (!node.is_string()) {
-        throw std::invalid_argument(Where(source, node) + ": key '" + full +
-                                    "': expected \"symmetric\" or \"positive_only\", got " +
-                                    TypeName(node));
-      }
-      set.discretisation.velocity_limit =
-          ParseVelocityLimit(*node.value<std::string>(), Where(source, node) + ": key '" + full + "'");
-    } else if (const toml::table* joint = node.as_table()) {
-      Pt2Parameters p;
-      std::array<bool, 4> seen{};
-      for (auto&& [jkey, jnode] : *joint) {
-        const std::string k(jkey.str());
-        const std::string jfull = full + "." + k;
-        if (k == "time_constant_s") {
-          p.time_constant_s = PositiveNumber(jnode, jfull, source);
-          seen[0] = true;
-        } else if (k == "damping") {
-          p.damping = PositiveNumber(jnode, jfull, source);
-          seen[1] = true;
-        } else if (k == "max_velocity_rad_s") {
-          p.max_velocity_rad_s = PositiveNumber(jnode, jfull, source);
-          seen[2] = true;
-        } else if (k == "gain") {
-          p.gain = PositiveNumber(jnode, jfull, source);
-          seen[3] = true;
-        } else {
-          throw std::invalid_argument(
-              Where(source, jnode) + ": unknown key '" + jfull +
-              "' (expected time_constant_s, damping, max_velocity_rad_s, gain)");
-        }
-      }
-      constexpr std::array<const char*, 4> kKeys = {"time_constant_s", "damping",
-                                                    "max_velocity_rad_s", "gain"};
-      for (int i = 0; i < 4; ++i) {
-        if (!seen[i]) {
-          throw std::invalid_argument(Where(source, node) + ": table '" + full +
-                                      "' is missing key '" + kKeys[i] + "'");
-        }
-      }
-      set.joints[name] = p;
-    } else {
-      throw std::invalid_argument(
-          Where(source, node) + ": unknown key '" + full +
-          "' (expected period_s, substeps, velocity_limit or a [pt2.<joint>] table)");
+    if (name == "period_s" || name == "substeps" || name == "velocity_limit") continue;
+    if (!node.is_table()) {
+      pt2.Fail(name, "a [pt2.<joint>] table or one of period_s, substeps, velocity_limit");
     }
+    const TomlTableReader joint = pt2.Table(name);
+    Pt2Parameters p;
+    p.time_constant_s = joint.PositiveNumber("time_constant_s");
+    p.damping = joint.PositiveNumber("damping");
+    p.max_velocity_rad_s = joint.PositiveNumber("max_velocity_rad_s");
+    p.gain = joint.PositiveNumber("gain");
+    joint.RejectUnknown();
+    set.joints[name] = p;
   }
-  if (set.joints.empty()) {
-    throw std::invalid_argument(Where(source, *pt2_node) +
-                                ": table 'pt2': expected at least one [pt2.<joint>] table, got none");
-  }
+  if (set.joints.empty()) top.Fail("pt2", "at least one [pt2.<joint>] table", "none");
   return set;
 }
 

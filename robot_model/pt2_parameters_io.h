@@ -14,8 +14,9 @@
 //   gain = 1.0                   # K [-]
 //
 // Everything outside the `pt2` table is ignored (it belongs to the rest of the sidecar).
-// Inside it, unknown keys, missing keys, wrong types and values <= 0 are errors:
-// std::invalid_argument "FILE:LINE: key 'pt2.X.y': expected ..., got ...". Thread-safe.
+// Inside it, unknown keys, missing keys, wrong types and values <= 0 are errors, read with
+// TomlTableReader (toml_reader.h): std::invalid_argument "FILE:LINE: key 'pt2.X.y': expected
+// ..., got ...". Thread-safe.
 #pragma once
 
 #include <iosfwd>

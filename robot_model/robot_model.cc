@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -62,106 +63,22 @@ std::vector<std::string> JointOrderInFile(const std::string& xml) {
   return names;
 }
 
-// Reads one TOML table of the sidecar, checking types and unknown keys. Messages name the
-// file and the dotted key.
-class TableReader {
- public:
-  TableReader(const std::string& file, const toml::table& table, std::string path)
-      : file_(file), table_(table), path_(std::move(path)) {}
+// The sidecar's TOML document; a syntax error names the file and the line.
+toml::table ReadSidecar(const std::string& sidecar_path) {
+  return ParseTomlText(ReadFile(sidecar_path, "sidecar"), sidecar_path);
+}
 
-  double Number(const std::string& key) {
-    const toml::node* node = Get(key);
-    if (auto v = node->value<double>(); v && (node->is_floating_point() || node->is_integer())) {
-      if (!std::isfinite(*v)) Fail(Where(key) + ": expected a finite number, got " + Show(*node));
-      return *v;
-    }
-    Fail(Where(key) + ": expected a number, got " + Show(*node));
-  }
-  double Positive(const std::string& key) {
-    const double v = Number(key);
-    if (!(v > 0)) Fail(Where(key) + ": expected a number > 0, got " + Show(*Get(key)));
-    return v;
-  }
-  double NonNegative(const std::string& key) {
-    const double v = Number(key);
-    if (!(v >= 0)) Fail(Where(key) + ": expected a number >= 0, got " + Show(*Get(key)));
-    return v;
-  }
-  int Integer(const std::string& key, int min_value) {
-    const toml::node* node = Get(key);
-    if (!node->is_integer()) Fail(Where(key) + ": expected an integer, got " + Show(*node));
-    const int64_t v = node->value<int64_t>().value();
-    if (v < min_value || v > 1000000) {
-      Fail(Where(key) + ": expected an integer >= " + std::to_string(min_value) + ", got " +
-           Show(*node));
-    }
-    return static_cast<int>(v);
-  }
-  std::string String(const std::string& key) {
-    const toml::node* node = Get(key);
-    if (!node->is_string()) Fail(Where(key) + ": expected a string, got " + Show(*node));
-    return node->value<std::string>().value();
-  }
-  Eigen::Vector3d Vector3(const std::string& key) {
-    const toml::node* node = Get(key);
-    const toml::array* arr = node->as_array();
-    if (arr == nullptr || arr->size() != 3) {
-      Fail(Where(key) + ": expected an array of 3 numbers, got " + Show(*node));
-    }
-    Eigen::Vector3d v;
-    for (int i = 0; i < 3; ++i) {
-      auto x = (*arr)[i].value<double>();
-      if (!x) Fail(Where(key) + ": expected an array of 3 numbers, got " + Show(*node));
-      v[i] = *x;
-    }
-    return v;
-  }
-  TableReader Table(const std::string& key) {
-    const toml::node* node = Get(key);
-    if (!node->is_table()) Fail(Where(key) + ": expected a table, got " + Show(*node));
-    return TableReader(file_, *node->as_table(), Dotted(key));
-  }
-  // Keys of this table that were not read, other than `allowed`, are errors.
-  void RejectUnknown(const std::set<std::string>& allowed = {}) const {
-    for (const auto& [k, v] : table_) {
-      const std::string key(k.str());
-      if (!used_.count(key) && !allowed.count(key)) {
-        Fail("sidecar " + file_ + ": unknown key '" + Dotted(key) + "'");
-      }
-    }
-  }
-  const toml::table& table() const { return table_; }
-  std::string Where(const std::string& key) const {
-    return "sidecar " + file_ + ": key '" + Dotted(key) + "'";
-  }
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
- private:
-  const toml::node* Get(const std::string& key) {
-    const toml::node* node = table_.get(key);
-    if (node == nullptr) Fail("sidecar " + file_ + ": missing key '" + Dotted(key) + "'");
-    used_.insert(key);
-    return node;
-  }
-  std::string Dotted(const std::string& key) const {
-    return path_.empty() ? key : path_ + "." + key;
-  }
-  static std::string Show(const toml::node& node) { return DescribeTomlNode(node); }
-
-  std::string file_;
-  const toml::table& table_;
-  std::string path_;
-  std::set<std::string> used_;
-};
-
-ActuatorParams ReadActuatorType(TableReader t, const std::string& type) {
+ActuatorParams ReadActuatorType(const TomlTableReader& t, const std::string& type) {
   ActuatorParams a;
   a.type = type;
-  a.gear_ratio = t.Positive("gear_ratio");
-  a.torque_limit = t.Positive("torque_limit_Nm");
-  a.velocity_limit = t.Positive("velocity_limit_rad_s");
-  a.armature = t.NonNegative("armature_kg_m2");
-  a.position_gain = t.Positive("position_gain_per_s");
-  a.velocity_time_constant = t.Positive("velocity_time_constant_s");
+  a.gear_ratio = t.PositiveNumber("gear_ratio");
+  a.torque_limit = t.PositiveNumber("torque_limit_Nm");
+  a.velocity_limit = t.PositiveNumber("velocity_limit_rad_s");
+  a.armature = t.NumberInRange("armature_kg_m2", 0, kInf);
+  a.position_gain = t.PositiveNumber("position_gain_per_s");
+  a.velocity_time_constant = t.PositiveNumber("velocity_time_constant_s");
   t.RejectUnknown();
   return a;
 }
@@ -419,129 +336,114 @@ RobotModel LoadRobotModel(const std::string& urdf_path, const std::string& sidec
   RobotModel model(urdf->getName(), std::move(links), std::move(joints), std::move(frames));
 
   // --- Sidecar ---
-  toml::table doc;
-  try {
-    doc = toml::parse(ReadFile(sidecar_path, "sidecar"), sidecar_path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << "sidecar " << sidecar_path << ":" << e.source().begin.line << ": " << e.description();
-    Fail(msg.str());
-  }
-  TableReader top(sidecar_path, doc, "");
+  const toml::table doc = ReadSidecar(sidecar_path);
+  const TomlTableReader top(sidecar_path, doc);
   {
-    TableReader robot = top.Table("robot");
+    const TomlTableReader robot = top.Table("robot");
     robot.String("name");
     robot.String("urdf");
     robot.RejectUnknown();
   }
   std::map<std::string, ActuatorParams> types;
+  std::vector<std::string> type_names;
   {
-    TableReader t = top.Table("actuator_types");
+    const TomlTableReader t = top.Table("actuator_types");
     for (const auto& [k, v] : t.table()) {
       const std::string type(k.str());
       types[type] = ReadActuatorType(t.Table(type), type);
+      type_names.push_back(type);
     }
   }
   {
-    TableReader map = top.Table("joint_actuators");
+    const TomlTableReader map = top.Table("joint_actuators");
     for (int j = 0; j < model.num_joints(); ++j) {
       const Joint& joint = model.joints()[j];
-      const std::string type = map.String(joint.name);
-      auto it = types.find(type);
-      if (it == types.end()) {
-        Fail(map.Where(joint.name) + ": expected one of the actuator_types, got '" + type + "'");
-      }
-      ActuatorParams a = it->second;
+      const std::string type = map.Choice(joint.name, type_names);
+      ActuatorParams a = types.at(type);
       auto mismatch = [&](double urdf_value, double sidecar_value) {
         return std::abs(urdf_value - sidecar_value) > 1e-9 * std::max(1.0, std::abs(sidecar_value));
       };
       if (mismatch(joint.actuator.torque_limit, a.torque_limit) ||
           mismatch(joint.actuator.velocity_limit, a.velocity_limit)) {
-        std::ostringstream msg;
-        msg << map.Where(joint.name) << ": actuator type '" << type << "' has torque "
-            << a.torque_limit << " N m and velocity " << a.velocity_limit
-            << " rad/s, but URDF " << urdf_path << " gives effort " << joint.actuator.torque_limit
-            << " and velocity " << joint.actuator.velocity_limit;
-        Fail(msg.str());
+        std::ostringstream expected, got;
+        expected << "an actuator type with the effort " << joint.actuator.torque_limit << " N m and velocity "
+                 << joint.actuator.velocity_limit << " rad/s of URDF " << urdf_path;
+        got << "'" << type << "' with torque_limit_Nm " << a.torque_limit << " and velocity_limit_rad_s "
+            << a.velocity_limit;
+        map.Fail(joint.name, expected.str(), got.str());
       }
       model.SetActuator(j, a);
     }
     map.RejectUnknown();
   }
   {
-    TableReader t = top.Table("actuation");
+    const TomlTableReader t = top.Table("actuation");
     ActuationParams a;
-    a.control_period = t.Positive("control_period_s");
-    a.delay_cycles = t.Integer("delay_cycles", 1);
+    a.control_period = t.PositiveNumber("control_period_s");
+    a.delay_cycles = static_cast<int>(t.Integer("delay_cycles", 1, 1000000));
     t.RejectUnknown();
     model.SetActuationParams(a);
   }
   {
-    TableReader sensors = top.Table("sensors");
-    TableReader enc = sensors.Table("encoder");
+    const TomlTableReader sensors = top.Table("sensors");
+    const TomlTableReader enc = sensors.Table("encoder");
     EncoderParams encoder;
-    encoder.bits = enc.Integer("bits", 1);
-    encoder.noise_sd = enc.NonNegative("noise_sd_deg") * M_PI / 180.0;
+    encoder.bits = static_cast<int>(enc.Integer("bits", 1, 1000000));
+    encoder.noise_sd = enc.NumberInRange("noise_sd_deg", 0, kInf) * M_PI / 180.0;
     enc.RejectUnknown();
-    TableReader imu_t = sensors.Table("imu");
+    const TomlTableReader imu_t = sensors.Table("imu");
     ImuParams imu;
-    imu.p_TImu = imu_t.Vector3("position_in_torso_m");
-    imu.angle_noise_sd = imu_t.NonNegative("angle_noise_sd_deg") * M_PI / 180.0;
-    imu.gyro_noise_sd = imu_t.NonNegative("gyro_noise_sd_rad_s");
-    imu.accel_noise_sd = imu_t.NonNegative("accel_noise_sd_m_s2");
+    const std::vector<double> p_TImu = imu_t.Numbers("position_in_torso_m", 3);
+    imu.p_TImu = Eigen::Vector3d(p_TImu[0], p_TImu[1], p_TImu[2]);
+    imu.angle_noise_sd = imu_t.NumberInRange("angle_noise_sd_deg", 0, kInf) * M_PI / 180.0;
+    imu.gyro_noise_sd = imu_t.NumberInRange("gyro_noise_sd_rad_s", 0, kInf);
+    imu.accel_noise_sd = imu_t.NumberInRange("accel_noise_sd_m_s2", 0, kInf);
     imu_t.RejectUnknown();
     sensors.RejectUnknown();
     model.SetSensorParams(encoder, imu);
   }
   {
-    TableReader t = top.Table("contact");
+    const TomlTableReader t = top.Table("contact");
     ContactParams c;
-    c.foot_friction = t.NonNegative("foot_friction");
-    c.link_friction = t.NonNegative("link_friction");
-    c.restitution = t.NonNegative("restitution");
+    c.foot_friction = t.NumberInRange("foot_friction", 0, kInf);
+    c.link_friction = t.NumberInRange("link_friction", 0, kInf);
+    c.restitution = t.NumberInRange("restitution", 0, kInf);
     t.RejectUnknown();
     model.SetContactParams(c);
   }
   {
-    TableReader poses = top.Table("poses");
+    std::set<std::string> joint_names;
+    for (const Joint& joint : model.joints()) joint_names.insert(joint.name);
+    const TomlTableReader poses = top.Table("poses");
     for (const auto& [k, v] : poses.table()) {
       const std::string pose_name(k.str());
-      TableReader p = poses.Table(pose_name);
+      const TomlTableReader p = poses.Table(pose_name);
+      p.RejectUnknown(joint_names);
       Eigen::VectorXd q = model.ZeroConfiguration();
       for (const auto& [jk, jv] : p.table()) {
         const std::string joint_name(jk.str());
-        auto j = model.FindJoint(joint_name);
-        if (!j) Fail(p.Where(joint_name) + ": expected a joint name of the URDF");
-        q[*j] = p.Number(joint_name) * M_PI / 180.0;
-        const Joint& joint = model.joints()[*j];
-        if (q[*j] < joint.lower - 1e-12 || q[*j] > joint.upper + 1e-12) {
-          std::ostringstream msg;
-          msg << p.Where(joint_name) << ": expected an angle within [" << joint.lower * 180 / M_PI
-              << ", " << joint.upper * 180 / M_PI << "] deg, got " << q[*j] * 180 / M_PI;
-          Fail(msg.str());
+        const int j = model.JointIndex(joint_name);
+        q[j] = p.Number(joint_name) * M_PI / 180.0;
+        const Joint& joint = model.joints()[j];
+        if (q[j] < joint.lower - 1e-12 || q[j] > joint.upper + 1e-12) {
+          std::ostringstream range;
+          range << "an angle within [" << joint.lower * 180 / M_PI << ", " << joint.upper * 180 / M_PI
+                << "] deg";
+          p.Fail(joint_name, range.str());
         }
       }
       model.AddPose(pose_name, q);
     }
   }
-  // The PT2 motor-model tables are read by robot_model/pt2_motor_model.h.
+  // The PT2 motor-model tables are read by robot_model/pt2_parameters_io.h.
   top.RejectUnknown({"pt2"});
   return model;
 }
 
 RobotModel LoadRobotModel(const std::string& sidecar_path) {
-  toml::table doc;
-  try {
-    doc = toml::parse(ReadFile(sidecar_path, "sidecar"), sidecar_path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << "sidecar " << sidecar_path << ":" << e.source().begin.line << ": " << e.description();
-    Fail(msg.str());
-  }
-  auto urdf = doc["robot"]["urdf"].value<std::string>();
-  if (!urdf) Fail("sidecar " + sidecar_path + ": missing key 'robot.urdf'");
-  const std::filesystem::path urdf_path =
-      std::filesystem::path(sidecar_path).parent_path() / *urdf;
+  const toml::table doc = ReadSidecar(sidecar_path);
+  const std::string urdf = TomlTableReader(sidecar_path, doc).Table("robot").String("urdf");
+  const std::filesystem::path urdf_path = std::filesystem::path(sidecar_path).parent_path() / urdf;
   return LoadRobotModel(urdf_path.string(), sidecar_path);
 }
 

@@ -1,6 +1,7 @@
 #include "robot_model/toml_reader.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -19,8 +20,22 @@ std::string DescribeTomlNode(const toml::node& node) {
   std::ostringstream out;
   if (node.is_table()) return "a table";
   if (node.is_array()) {
-    out << "an array " << *node.as_array();
-    return out.str();
+    // toml++ breaks some arrays over several lines (one holding nan, for one); each line
+    // break and the indentation around it become one space.
+    out << *node.as_array();
+    std::string folded = "an array ";
+    bool breaking = false;
+    for (const char c : out.str()) {
+      if (c == '\n') {
+        while (folded.back() == ' ') folded.pop_back();
+        breaking = true;
+      } else if (!(breaking && c == ' ')) {
+        if (breaking) folded += ' ';
+        folded += c;
+        breaking = false;
+      }
+    }
+    return folded;
   }
   out << node.type() << " ";
   node.visit([&out](auto&& v) { out << v; });
@@ -41,8 +56,13 @@ std::string TomlTableReader::Where(const toml::node* node) const {
 
 void TomlTableReader::Fail(const std::string& key, const std::string& expected) const {
   const toml::node* node = table_->get(key);
-  throw std::invalid_argument(Where(node) + ": key '" + Dotted(key) + "': expected " + expected + ", got " +
-                              (node != nullptr ? DescribeTomlNode(*node) : std::string("nothing (missing)")));
+  Fail(key, expected, node != nullptr ? DescribeTomlNode(*node) : std::string("nothing (missing)"));
+}
+
+void TomlTableReader::Fail(const std::string& key, const std::string& expected,
+                           const std::string& got) const {
+  throw std::invalid_argument(Where(table_->get(key)) + ": key '" + Dotted(key) + "': expected " + expected +
+                              ", got " + got);
 }
 
 const toml::node& TomlTableReader::Node(const std::string& key) const {
@@ -50,6 +70,7 @@ const toml::node& TomlTableReader::Node(const std::string& key) const {
   if (node == nullptr) {
     throw std::invalid_argument(Where(nullptr) + ": missing key '" + Dotted(key) + "'");
   }
+  read_.insert(key);
   return *node;
 }
 
@@ -65,9 +86,19 @@ double TomlTableReader::NumberInRange(const std::string& key, double min, double
   const double v = Number(key);
   if (!(v >= min && v <= max)) {
     std::ostringstream range;
-    range << "a number in [" << min << ", " << max << "]";
+    if (max == std::numeric_limits<double>::infinity()) {
+      range << "a number >= " << min;
+    } else {
+      range << "a number in [" << min << ", " << max << "]";
+    }
     Fail(key, range.str());
   }
+  return v;
+}
+
+double TomlTableReader::PositiveNumber(const std::string& key) const {
+  const double v = Number(key);
+  if (!(v > 0)) Fail(key, "a number > 0");
   return v;
 }
 
@@ -139,9 +170,11 @@ std::vector<TomlTableReader> TomlTableReader::Tables(const std::string& key) con
 void TomlTableReader::RejectUnknown(const std::set<std::string>& allowed) const {
   for (const auto& [k, node] : *table_) {
     const std::string key(k.str());
-    if (allowed.count(key)) continue;
+    if (allowed.count(key) || read_.count(key)) continue;
+    std::set<std::string> known = allowed;
+    known.insert(read_.begin(), read_.end());
     std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    for (const auto& a : known) list += (list.empty() ? "" : ", ") + a;
     throw std::invalid_argument(Where(&node) + ": unknown key '" + Dotted(key) + "' (expected one of " + list +
                                 ")");
   }

@@ -4,7 +4,8 @@
 // expected and what arrived:
 //   experiments/table3.toml:7: key 'suite.trials': expected an integer in [1, 100000], got integer -3
 // Missing required keys and keys the format does not know are errors as well. Used for the
-// experiment suites (apps/suite.h); toml++ does the parsing.
+// experiment suites (apps/suite.h), the robot sidecar (robot_model.h) and the PT2 parameter
+// tables (pt2_parameters_io.h); toml++ does the parsing.
 #pragma once
 
 #include <cstdint>
@@ -21,9 +22,12 @@ namespace kickbench::robot_model {
 // invalid TOML: ...".
 toml::table ParseTomlText(const std::string& text, const std::string& source);
 
-// How a node is shown in messages: `integer -3`, `string "30"`, `a table`, `an array [1, 2]`.
+// How a node is shown in messages, on one line: `integer -3`, `string '30'`, `a table`,
+// `an array [ 1, 2 ]`.
 std::string DescribeTomlNode(const toml::node& node);
 
+// A reader records the keys read through it (Node and every getter below), which makes it
+// unsafe to share between threads; copies record their own.
 class TomlTableReader {
  public:
   // `path` is the dotted key of `table` itself ("" for the root).
@@ -34,7 +38,9 @@ class TomlTableReader {
   const toml::node& Node(const std::string& key) const;
 
   double Number(const std::string& key) const;  // finite; integers are accepted
-  double NumberInRange(const std::string& key, double min, double max) const;  // [min, max]
+  // In [min, max]; with max = +infinity the message reads "a number >= min".
+  double NumberInRange(const std::string& key, double min, double max) const;
+  double PositiveNumber(const std::string& key) const;  // finite and > 0
   int64_t Integer(const std::string& key, int64_t min, int64_t max) const;
   bool Boolean(const std::string& key) const;
   std::string String(const std::string& key) const;
@@ -46,12 +52,18 @@ class TomlTableReader {
   // An array of tables ([[key]] blocks); messages name the elements key[0], key[1], ...
   std::vector<TomlTableReader> Tables(const std::string& key) const;
 
-  // Every key of the table must be in `allowed`, else "unknown key ... (expected one of ...)".
-  void RejectUnknown(const std::set<std::string>& allowed) const;
+  // Every key of the table must be in `allowed` or have been read through this reader, else
+  // "unknown key ... (expected one of ...)". Called after the reads with no `allowed`, it
+  // rejects exactly the keys nobody read; called first, it checks against a fixed list.
+  void RejectUnknown(const std::set<std::string>& allowed = {}) const;
 
   // Throws the one-line error for `key` (whose node may be absent): "expected <expected>,
   // got <what the file has>".
   [[noreturn]] void Fail(const std::string& key, const std::string& expected) const;
+  // The same with `got` in place of the node's value, for checks that look further than one
+  // value (a value against another file, a table that lacks entries).
+  [[noreturn]] void Fail(const std::string& key, const std::string& expected,
+                         const std::string& got) const;
 
   std::string Dotted(const std::string& key) const;
   const std::string& source() const { return source_; }
@@ -63,6 +75,7 @@ class TomlTableReader {
   std::string source_;
   const toml::table* table_;
   std::string path_;
+  mutable std::set<std::string> read_;  // keys read through Node()
 };
 
 }  // namespace kickbench::robot_model

@@ -79,28 +79,39 @@ TEST(Pt2ParametersIo, ErrorsNameFileLineKeyAndProblem) {
       "[pt2.LHipRoll]\ntime_constant_s = 0.019\ndamping = 0.9\nmax_velocity_rad_s = 5.2\n"
       "gain = 1.0\n";
   EXPECT_EQ(ParseError("[robot]\nname = \"x\"\n"),
-            "nao.toml: expected a [pt2] table with one [pt2.<joint>] table per joint, got none");
-  EXPECT_EQ(ParseError("pt2 = 3\n"), "nao.toml:1: key 'pt2': expected a table, got an integer");
+            "nao.toml:1: key 'pt2': expected a [pt2] table with one [pt2.<joint>] table per joint, "
+            "got nothing (missing)");
+  EXPECT_EQ(ParseError("pt2 = 3\n"),
+            "nao.toml:1: key 'pt2': expected a [pt2] table with one [pt2.<joint>] table per joint, "
+            "got integer 3");
   EXPECT_EQ(ParseError("[pt2]\nsubsteps = 2\n"),
-            "nao.toml:1: table 'pt2': expected at least one [pt2.<joint>] table, got none");
+            "nao.toml:1: key 'pt2': expected at least one [pt2.<joint>] table, got none");
   EXPECT_EQ(ParseError(joint + "colour = 3\n"),
-            "nao.toml:6: unknown key 'pt2.LHipRoll.colour' (expected time_constant_s, damping, "
-            "max_velocity_rad_s, gain)");
+            "nao.toml:6: unknown key 'pt2.LHipRoll.colour' (expected one of damping, gain, "
+            "max_velocity_rad_s, time_constant_s)");
   EXPECT_EQ(ParseError("[pt2.LHipRoll]\ntime_constant_s = 0.019\ndamping = 0.9\ngain = 1.0\n"),
-            "nao.toml:1: table 'pt2.LHipRoll' is missing key 'max_velocity_rad_s'");
+            "nao.toml:1: missing key 'pt2.LHipRoll.max_velocity_rad_s'");
   EXPECT_EQ(ParseError("[pt2.LHipRoll]\ntime_constant_s = -0.019\ndamping = 0.9\n"
                        "max_velocity_rad_s = 5.2\ngain = 1.0\n"),
-            "nao.toml:2: key 'pt2.LHipRoll.time_constant_s': expected a number > 0, got -0.019");
+            "nao.toml:2: key 'pt2.LHipRoll.time_constant_s': expected a number > 0, got floating-point "
+            "-0.019");
+  EXPECT_EQ(ParseError("[pt2.LHipRoll]\ntime_constant_s = 0\n"),
+            "nao.toml:2: key 'pt2.LHipRoll.time_constant_s': expected a number > 0, got integer 0");
+  EXPECT_EQ(ParseError("[pt2.LHipRoll]\ntime_constant_s = inf\n"),
+            "nao.toml:2: key 'pt2.LHipRoll.time_constant_s': expected a finite number, got "
+            "floating-point inf");
   EXPECT_EQ(ParseError("[pt2.LHipRoll]\ntime_constant_s = \"fast\"\n"),
-            "nao.toml:2: key 'pt2.LHipRoll.time_constant_s': expected a number > 0, got a string");
+            "nao.toml:2: key 'pt2.LHipRoll.time_constant_s': expected a number, got string 'fast'");
   EXPECT_EQ(ParseError("[pt2]\nvelocity_limit = \"both\"\n" + joint),
-            "nao.toml:2: key 'pt2.velocity_limit': expected velocity limit 'symmetric' or "
-            "'positive_only', got 'both'");
+            "nao.toml:2: key 'pt2.velocity_limit': expected \"symmetric\" or \"positive_only\", got string "
+            "'both'");
   EXPECT_EQ(ParseError("[pt2]\nsubsteps = 0\n" + joint),
-            "nao.toml:2: key 'pt2.substeps': expected an integer in [1, 10000], got 0");
+            "nao.toml:2: key 'pt2.substeps': expected an integer in [1, 10000], got integer 0");
+  EXPECT_EQ(ParseError("[pt2]\nperiod_s = -1\n" + joint),
+            "nao.toml:2: key 'pt2.period_s': expected a number > 0, got integer -1");
   EXPECT_EQ(ParseError("[pt2]\nsubstep = 2\n" + joint),
-            "nao.toml:2: unknown key 'pt2.substep' (expected period_s, substeps, "
-            "velocity_limit or a [pt2.<joint>] table)");
+            "nao.toml:2: key 'pt2.substep': expected a [pt2.<joint>] table or one of period_s, substeps, "
+            "velocity_limit, got integer 2");
   EXPECT_THAT(ParseError("[pt2.LHipRoll\n"), testing::StartsWith("nao.toml:1: invalid TOML: "));
   EXPECT_THROW(ReadPt2Toml("/nonexistent/nao.toml"), std::invalid_argument);
 }

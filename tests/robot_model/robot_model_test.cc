@@ -57,18 +57,36 @@ TEST(RobotModel, SidecarParametersAreRead) {
   EXPECT_NEAR(model.Pose("stand")[model.JointIndex("RKneePitch")], 50 * M_PI / 180, 1e-12);
 }
 
+// The text of one file of the default description.
+std::string DefaultFile(const std::string& name) {
+  std::ifstream in(DefaultDataDir() + "/" + name);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// "nao_v5.toml:N", N the first line of the default sidecar that starts with `text`, plus
+// `below` (for a line an edit inserts).
+std::string SidecarLine(const std::string& text, int below = 0) {
+  std::istringstream in(DefaultFile("nao_v5.toml"));
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.rfind(text, 0) == 0) return "nao_v5.toml:" + std::to_string(n + below);
+  }
+  ADD_FAILURE() << "no line starts with " << text;
+  return "";
+}
+
 // Copies the default description to a temporary directory, applying a regex edit to one
-// of the two files, and returns the loader's error message.
+// of the two files, and returns the loader's error message with the directory taken out of
+// the file names.
 std::string LoadErrorAfterEdit(const std::string& file, const std::string& pattern,
                                const std::string& replacement) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("kickbench_rm_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   for (const char* name : {"nao_v5.urdf", "nao_v5.toml"}) {
-    std::ifstream in(DefaultDataDir() + "/" + name);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string text = ss.str();
+    std::string text = DefaultFile(name);
     if (file == name) {
       const std::string edited = std::regex_replace(text, std::regex(pattern), replacement,
                                                     std::regex_constants::format_first_only);
@@ -77,14 +95,16 @@ std::string LoadErrorAfterEdit(const std::string& file, const std::string& patte
     }
     std::ofstream(dir / name) << text;
   }
+  std::string message = "no error";
   try {
     LoadRobotModel((dir / "nao_v5.toml").string());
   } catch (const std::invalid_argument& e) {
-    fs::remove_all(dir);
-    return e.what();
+    message = e.what();
   }
   fs::remove_all(dir);
-  return "no error";
+  const std::string prefix = (dir / "").string();
+  for (size_t at; (at = message.find(prefix)) != std::string::npos;) message.erase(at, prefix.size());
+  return message;
 }
 
 TEST(RobotModelErrors, MissingFile) {
@@ -108,31 +128,75 @@ TEST(RobotModelErrors, UrdfLinkWithoutMass) {
   EXPECT_THAT(msg, HasSubstr("LTibia"));
 }
 
+// Sidecar errors are one line "file:line: key '<dotted key>': expected ..., got ..."
+// (robot_model/toml_reader.h).
 TEST(RobotModelErrors, SidecarUnknownKey) {
   const std::string msg = LoadErrorAfterEdit("nao_v5.toml", R"(bits = 12)", "bits = 12\nbitz = 3");
-  EXPECT_THAT(msg, HasSubstr("unknown key 'sensors.encoder.bitz'"));
+  EXPECT_EQ(msg, SidecarLine("bits = 12", 1) +
+                     ": unknown key 'sensors.encoder.bitz' (expected one of bits, noise_sd_deg)");
 }
 
 TEST(RobotModelErrors, SidecarWrongType) {
   const std::string msg =
       LoadErrorAfterEdit("nao_v5.toml", R"(delay_cycles = 3)", R"(delay_cycles = "three")");
-  EXPECT_THAT(msg, HasSubstr("key 'actuation.delay_cycles': expected an integer, got string 'three'"));
+  EXPECT_EQ(msg, SidecarLine("delay_cycles = ") +
+                     ": key 'actuation.delay_cycles': expected an integer in [1, 1000000], got string "
+                     "'three'");
 }
 
 TEST(RobotModelErrors, SidecarMissingKey) {
   const std::string msg = LoadErrorAfterEdit("nao_v5.toml", R"(noise_sd_deg = 0.01)", "");
-  EXPECT_THAT(msg, HasSubstr("missing key 'sensors.encoder.noise_sd_deg'"));
+  EXPECT_EQ(msg, SidecarLine("[sensors.encoder]") + ": missing key 'sensors.encoder.noise_sd_deg'");
+}
+
+TEST(RobotModelErrors, SidecarNonFiniteOrMisshapenVector) {
+  const std::string line = SidecarLine("position_in_torso_m = ");
+  EXPECT_EQ(LoadErrorAfterEdit("nao_v5.toml", R"(position_in_torso_m = \[[^\]]*\])",
+                               "position_in_torso_m = [nan, 0.0, 0.0]"),
+            line + ": key 'sensors.imu.position_in_torso_m': expected an array of 3 numbers, got an array "
+                   "[ nan, 0.0, 0.0 ]");
+  EXPECT_EQ(LoadErrorAfterEdit("nao_v5.toml", R"(position_in_torso_m = \[[^\]]*\])",
+                               "position_in_torso_m = [1.0, 2.0]"),
+            line + ": key 'sensors.imu.position_in_torso_m': expected an array of 3 numbers, got an array "
+                   "[ 1.0, 2.0 ]");
+}
+
+TEST(RobotModelErrors, SidecarUnknownActuatorType) {
+  const std::string msg =
+      LoadErrorAfterEdit("nao_v5.toml", R"(HeadYaw = "arm_150")", R"(HeadYaw = "arm_151")");
+  EXPECT_EQ(msg, SidecarLine("HeadYaw = ") +
+                     ": key 'joint_actuators.HeadYaw': expected \"arm_150\", \"arm_173\", \"hand\", "
+                     "\"leg_131\", \"leg_201\" or \"wrist_51\", got string 'arm_151'");
 }
 
 TEST(RobotModelErrors, SidecarDisagreesWithUrdf) {
   const std::string msg = LoadErrorAfterEdit("nao_v5.toml", R"(torque_limit_Nm = 8.5)",
                                              "torque_limit_Nm = 9.5");
-  EXPECT_THAT(msg, HasSubstr("but URDF"));
+  // LHipPitch is the first joint of type leg_131 in the model's joint order.
+  EXPECT_EQ(msg, SidecarLine("LHipPitch = \"") +
+                     ": key 'joint_actuators.LHipPitch': expected an actuator type with the effort 8.5 N m "
+                     "and velocity 6.4 rad/s of URDF nao_v5.urdf, got 'leg_131' with torque_limit_Nm 9.5 "
+                     "and velocity_limit_rad_s 6.4");
 }
 
 TEST(RobotModelErrors, PoseOutsideLimits) {
   const std::string msg = LoadErrorAfterEdit("nao_v5.toml", R"(LKneePitch = 50.0)", "LKneePitch = 150.0");
-  EXPECT_THAT(msg, HasSubstr("key 'poses.stand.LKneePitch': expected an angle within"));
+  EXPECT_EQ(msg, SidecarLine("LKneePitch = 50") +
+                     ": key 'poses.stand.LKneePitch': expected an angle within [-5.29, 121.04] deg, got "
+                     "floating-point 150.0");
+}
+
+TEST(RobotModelErrors, PoseOfAnUnknownJoint) {
+  const std::string msg = LoadErrorAfterEdit("nao_v5.toml", R"(LKneePitch = 50.0)", "LKnee = 50.0");
+  EXPECT_THAT(msg, ::testing::StartsWith(SidecarLine("LKneePitch = 50") +
+                                       ": unknown key 'poses.stand.LKnee' (expected one of HeadPitch, "));
+  EXPECT_THAT(msg, ::testing::EndsWith(", RWristYaw)"));
+}
+
+TEST(RobotModelErrors, SidecarSyntax) {
+  const std::string msg = LoadErrorAfterEdit("nao_v5.toml", R"(\[contact\])", "[contact");
+  EXPECT_THAT(msg, ::testing::StartsWith(SidecarLine("[contact]") + ": invalid TOML: "));
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 }
 
 }  // namespace
