@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -27,8 +28,7 @@ harness::Distribution ReadDistribution(const TomlTableReader& parent, const std:
   if (d.Has("gaussian")) {
     const TomlTableReader g = d.Table("gaussian");
     g.RejectUnknown({"mean", "sd"});
-    const double sd = g.Number("sd");
-    if (!(sd >= 0)) g.Fail("sd", "a number >= 0");
+    const double sd = g.NumberInRange("sd", 0, std::numeric_limits<double>::infinity());
     const double mean = g.Has("mean") ? g.Number("mean") : 0.0;
     return harness::Distribution::Gaussian(to_si(sd), to_si(mean));
   }

@@ -11,9 +11,12 @@
 // SI (m, m/s, s).
 //
 // File format (kickstack/data/keyframe_kick.toml, docs/dmp.md): unknown and missing keys are
-// errors; messages are one line naming the file, the key (with its line and column), what was
-// expected and what was found. Later work adds more per-phase fields (CoM shift, torso), as
-// further sub-tables of a phase next to [phase.kick_foot].
+// errors. The file is read with robot_model::TomlTableReader (robot_model/toml_reader.h), so
+// messages are one line naming the file, the line, the dotted key, what was expected and what
+// was found:
+//   kick.toml:24: key 'phase[1].duration_s': expected a number > 0, got floating-point -0.1
+// Later work adds more per-phase fields (CoM shift, torso), as further sub-tables of a phase
+// next to [phase.kick_foot].
 #pragma once
 
 #include <filesystem>

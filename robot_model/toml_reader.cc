@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -77,9 +78,11 @@ const toml::node& TomlTableReader::Node(const std::string& key) const {
 double TomlTableReader::Number(const std::string& key) const {
   const toml::node& node = Node(key);
   if (!node.is_floating_point() && !node.is_integer()) Fail(key, "a number");
-  const double v = node.value<double>().value();
-  if (!std::isfinite(v)) Fail(key, "a finite number");
-  return v;
+  // Empty for an integer that no double holds exactly (beyond +-2^53).
+  const std::optional<double> v = node.value<double>();
+  if (!v) Fail(key, "a number (an integer within +-2^53)");
+  if (!std::isfinite(*v)) Fail(key, "a finite number");
+  return *v;
 }
 
 double TomlTableReader::NumberInRange(const std::string& key, double min, double max) const {
@@ -144,8 +147,9 @@ std::vector<double> TomlTableReader::Numbers(const std::string& key, size_t n) c
   std::vector<double> v;
   for (const toml::node& x : *arr) {
     if (!x.is_floating_point() && !x.is_integer()) Fail(key, expected);
-    v.push_back(x.value<double>().value());
-    if (!std::isfinite(v.back())) Fail(key, expected);
+    const std::optional<double> e = x.value<double>();  // as in Number()
+    if (!e || !std::isfinite(*e)) Fail(key, expected);
+    v.push_back(*e);
   }
   return v;
 }

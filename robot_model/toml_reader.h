@@ -4,8 +4,9 @@
 // expected and what arrived:
 //   experiments/table3.toml:7: key 'suite.trials': expected an integer in [1, 100000], got integer -3
 // Missing required keys and keys the format does not know are errors as well. Used for the
-// experiment suites (apps/suite.h), the robot sidecar (robot_model.h) and the PT2 parameter
-// tables (pt2_parameters_io.h); toml++ does the parsing.
+// experiment suites (apps/suite.h), the robot sidecar (robot_model.h), the PT2 parameter
+// tables (pt2_parameters_io.h) and the key-frame kick (kickstack/keyframe_kick.h); toml++ does
+// the parsing.
 #pragma once
 
 #include <cstdint>
@@ -37,7 +38,8 @@ class TomlTableReader {
   // The node of a required key (missing: an error).
   const toml::node& Node(const std::string& key) const;
 
-  double Number(const std::string& key) const;  // finite; integers are accepted
+  // Finite; integers are accepted within +-2^53 (those a double holds exactly).
+  double Number(const std::string& key) const;
   // In [min, max]; with max = +infinity the message reads "a number >= min".
   double NumberInRange(const std::string& key, double min, double max) const;
   double PositiveNumber(const std::string& key) const;  // finite and > 0
@@ -46,10 +48,11 @@ class TomlTableReader {
   std::string String(const std::string& key) const;
   // A string that must be one of `choices`.
   std::string Choice(const std::string& key, const std::vector<std::string>& choices) const;
-  // An array of exactly `n` finite numbers.
+  // An array of exactly `n` finite numbers (integers as in Number).
   std::vector<double> Numbers(const std::string& key, size_t n) const;
   TomlTableReader Table(const std::string& key) const;
-  // An array of tables ([[key]] blocks); messages name the elements key[0], key[1], ...
+  // A non-empty array of tables ([[key]] blocks; `key = []` is an error); messages name the
+  // elements key[0], key[1], ...
   std::vector<TomlTableReader> Tables(const std::string& key) const;
 
   // Every key of the table must be in `allowed` or have been read through this reader, else

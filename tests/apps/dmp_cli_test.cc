@@ -68,8 +68,8 @@ TEST_F(DmpCli, BadInputIsAOneLineError) {
                    {"/nonexistent/kick.toml", "cannot open file"});
   const std::string bad = Write("bad.toml", "name = \"k\"\nkick_zero_mm = [0, 100]\n");
   ExpectInputError("dmp figures " + out + " --keyframes '" + bad + "'",
-                   {bad + ":2:", "kick_zero_mm", "expected an array of 3 numbers (mm)",
-                    "got an array of 2"});
+                   {"kickbench: " + bad + ":2: key 'kick_zero_mm': expected an array of 3 numbers, got an array "
+                    "[ 0, 100 ]\n"});
 }
 
 }  // namespace

@@ -132,10 +132,6 @@ std::string ErrorOf(const std::string& text) {
   return "";
 }
 
-void ExpectContains(const std::string& message, std::initializer_list<const char*> parts) {
-  for (const char* p : parts) EXPECT_NE(message.find(p), std::string::npos) << message;
-}
-
 TEST(KeyframeKickTest, ValidFileParses) {
   const KeyframeKick k = ParseKeyframeKick(kValid, "ok.toml");
   ASSERT_EQ(k.phases.size(), 2u);
@@ -144,41 +140,71 @@ TEST(KeyframeKickTest, ValidFileParses) {
   EXPECT_NEAR(k.duration_s(), 0.96, 1e-15);
 }
 
+// Messages are TomlTableReader's (robot_model/toml_reader.h): "FILE:LINE: key 'DOTTED':
+// expected WHAT, got WHAT", with the line of the value (of the table for a missing key).
+// Each case replaces the first `from` in kValid by `to`.
+struct BadEdit {
+  const char* from;
+  const char* to;
+  const char* message;
+};
+const BadEdit kBadEdits[] = {
+    {"duration_s = 0.5", "duration_s = = 0.5",
+     "bad.toml:8: invalid TOML: Error while parsing value: could not determine value type"},
+    // Missing keys.
+    {"duration_s = 0.5\n", "", "bad.toml:6: missing key 'phase[0].duration_s'"},
+    {"start_velocity_mm_s", "start_speed_mm_s", "bad.toml:3: missing key 'kick_foot.start_velocity_mm_s'"},
+    {"name = \"k\"\n", "", "bad.toml:1: missing key 'name'"},
+    // Unknown keys: at the top, in a phase, in a phase's sub-table.
+    {"name = \"k\"\n", "name = \"k\"\ncolour = 1\n",
+     "bad.toml:2: unknown key 'colour' (expected one of kick_foot, kick_zero_mm, name, phase)"},
+    {"duration_s = 0.46", "duration_s = 0.46\nspeed = 3",
+     "bad.toml:15: unknown key 'phase[1].speed' (expected one of duration_s, kick_foot, name)"},
+    {"end_position_mm = [40, 0, 30]", "end_position_mm = [40, 0, 30]\nspeed_mm_s = 1",
+     "bad.toml:18: unknown key 'phase[1].kick_foot.speed_mm_s' (expected one of control_point_mm, end_position_mm)"},
+    // Wrong types.
+    {"duration_s = 0.46", "duration_s = \"long\"",
+     "bad.toml:14: key 'phase[1].duration_s': expected a number, got string 'long'"},
+    {"name = \"k\"", "name = 3", "bad.toml:1: key 'name': expected a string, got integer 3"},
+    {"kick_zero_mm = [0.0, 100.0, 0.0]", "kick_zero_mm = 100.0",
+     "bad.toml:2: key 'kick_zero_mm': expected an array of 3 numbers, got floating-point 100.0"},
+    {"end_position_mm = [40, 0, 30]", "end_position_mm = [40, 0]",
+     "bad.toml:17: key 'phase[1].kick_foot.end_position_mm': expected an array of 3 numbers, got an array [ 40, 0 ]"},
+    {"end_position_mm = [40, 0, 30]", "end_position_mm = [40, 0, \"z\"]",
+     "bad.toml:17: key 'phase[1].kick_foot.end_position_mm': expected an array of 3 numbers, got an array "
+     "[ 40, 0, 'z' ]"},
+    {"[phase.kick_foot]\ncontrol_point_mm = [0.0, 0.0, 10.0]", "kick_foot = 3\ncontrol_point_mm = [0.0, 0.0, 10.0]",
+     "bad.toml:9: key 'phase[0].kick_foot': expected a table, got integer 3"},
+    // Values out of range.
+    {"duration_s = 0.46", "duration_s = -0.5",
+     "bad.toml:14: key 'phase[1].duration_s': expected a number > 0, got floating-point -0.5"},
+    {"duration_s = 0.46", "duration_s = 0",
+     "bad.toml:14: key 'phase[1].duration_s': expected a number > 0, got integer 0"},
+    {"duration_s = 0.46", "duration_s = inf",
+     "bad.toml:14: key 'phase[1].duration_s': expected a finite number, got floating-point inf"},
+    {"duration_s = 0.46", "duration_s = 9007199254740993",
+     "bad.toml:14: key 'phase[1].duration_s': expected a number (an integer within +-2^53), got integer "
+     "9007199254740993"},
+    {"end_position_mm = [40, 0, 30]", "end_position_mm = [40, nan, 30]",
+     "bad.toml:17: key 'phase[1].kick_foot.end_position_mm': expected an array of 3 numbers, got an array "
+     "[ 40, nan, 30 ]"},
+    {"name = \"k\"", "name = \"\"", "bad.toml:1: key 'name': expected a non-empty string, got string ''"},
+    {"name = \"b\"", "name = \"a\"",
+     "bad.toml:13: key 'phase[1].name': expected a name not used by an earlier phase, got string 'a'"},
+};
+
 TEST(KeyframeKickTest, MalformedFilesGiveOneLineErrors) {
-  ExpectContains(ErrorOf(Replace(kValid, "duration_s = 0.5", "duration_s = = 0.5")),
-                 {"bad.toml:8:", "TOML syntax error"});
-  ExpectContains(ErrorOf(Replace(kValid, "duration_s = 0.5\n", "")),
-                 {"missing key 'phase[0].duration_s'", "expected a number of seconds > 0",
-                  "got nothing"});
-  ExpectContains(ErrorOf(Replace(kValid, "duration_s = 0.46", "duration_s = 0.46\nspeed = 3")),
-                 {"bad.toml:15:", "unknown key 'phase[1].speed'", "expected one of:",
-                  "duration_s"});
-  ExpectContains(ErrorOf(Replace(kValid, "duration_s = 0.46", "duration_s = -0.46")),
-                 {"bad.toml:14:", "phase[1].duration_s", "expected a number of seconds > 0",
-                  "got -0.46"});
-  ExpectContains(ErrorOf(Replace(kValid, "duration_s = 0.46", "duration_s = \"long\"")),
-                 {"phase[1].duration_s", "got the string \"long\""});
-  ExpectContains(ErrorOf(Replace(kValid, "end_position_mm = [40, 0, 30]",
-                                 "end_position_mm = [40, 0]")),
-                 {"phase[1].kick_foot.end_position_mm", "expected an array of 3 numbers (mm)",
-                  "got an array of 2"});
-  ExpectContains(ErrorOf(Replace(kValid, "end_position_mm = [40, 0, 30]",
-                                 "end_position_mm = [40, 0, \"z\"]")),
-                 {"phase[1].kick_foot.end_position_mm", "(not all numbers)"});
-  ExpectContains(ErrorOf(Replace(kValid, "start_velocity_mm_s", "start_speed_mm_s")),
-                 {"missing key 'kick_foot.start_velocity_mm_s'"});
-  ExpectContains(ErrorOf(Replace(kValid, "name = \"b\"", "name = \"a\"")),
-                 {"phase[1].name", "not used by an earlier phase", "\"a\" again"});
-  ExpectContains(ErrorOf(Replace(kValid, "name = \"k\"\n", "name = \"k\"\ncolour = 1\n")),
-                 {"unknown key 'colour'"});
-  ExpectContains(ErrorOf(Replace(kValid, "kick_zero_mm = [0.0, 100.0, 0.0]",
-                                 "kick_zero_mm = 100.0")),
-                 {"bad.toml:2:", "kick_zero_mm: expected an array of 3 numbers (mm), got 100"});
-  const std::string no_phases = std::string(kValid).substr(0, std::string(kValid).find("[[phase]]"));
-  ExpectContains(ErrorOf(no_phases), {"missing key 'phase'", "a non-empty array of tables"});
-  ExpectContains(ErrorOf(Replace(kValid, "[phase.kick_foot]\ncontrol_point_mm = [0.0, 0.0, 10.0]",
-                                 "kick_foot = 3\ncontrol_point_mm = [0.0, 0.0, 10.0]")),
-                 {"phase[0].kick_foot: expected a table [phase.kick_foot], got 3"});
+  for (const BadEdit& e : kBadEdits) EXPECT_EQ(ErrorOf(Replace(kValid, e.from, e.to)), e.message) << e.to;
+  // Without phases, or with `phase` not an array of at least one table: the file up to
+  // [kick_foot] (`head`), then the [kick_foot] table (`foot`).
+  const std::string valid = kValid;
+  const std::string head = valid.substr(0, valid.find("[kick_foot]"));
+  const std::string foot = valid.substr(head.size(), valid.find("[[phase]]") - head.size());
+  EXPECT_EQ(ErrorOf(head + foot), "bad.toml:1: missing key 'phase'");
+  EXPECT_EQ(ErrorOf(head + "phase = 2\n" + foot),
+            "bad.toml:3: key 'phase': expected an array of tables ([[phase]]), got integer 2");
+  EXPECT_EQ(ErrorOf(head + "phase = []\n" + foot),
+            "bad.toml:3: key 'phase': expected an array of tables ([[phase]]), got an array []");
 }
 
 TEST(KeyframeKickTest, UnreadableFileIsReported) {
@@ -196,7 +222,7 @@ TEST(KeyframeKickTest, UnreadableFileIsReported) {
     LoadKeyframeKick(path);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(path.string() + ":8:", 0), 0u) << e.what();
+    EXPECT_EQ(e.what(), path.string() + ":8: key 'phase[0].duration_s': expected a number > 0, got integer 0");
   }
   std::filesystem::remove(path);
 }

@@ -1,5 +1,6 @@
-// Tests of the checked TOML reader (robot_model/toml_reader.h): the parts the robot sidecar
-// and the PT2 tables use beyond the suites' (tests/apps cover those).
+// Tests of the checked TOML reader (robot_model/toml_reader.h): the parts the robot sidecar,
+// the PT2 tables and the key-frame kick use beyond the suites' (tests/apps and
+// tests/kickstack/keyframe_kick_test.cc cover those).
 #include "robot_model/toml_reader.h"
 
 #include <limits>
@@ -39,6 +40,22 @@ TEST(TomlTableReader, OpenRangeReadsAsALowerBound) {
             "in.toml:2: key 't.x': expected a number >= 0, got floating-point -0.5");
   EXPECT_EQ(ErrorOf("[t]\nx = 2.5\n", [](const TomlTableReader& t) { t.NumberInRange("x", 0, 1); }),
             "in.toml:2: key 't.x': expected a number in [0, 1], got floating-point 2.5");
+}
+
+TEST(TomlTableReader, IntegersMustBeExactAsDoubles) {
+  const auto number = [](const TomlTableReader& t) { t.Number("x"); };
+  EXPECT_EQ(ErrorOf("[t]\nx = 9007199254740992\n", number), "no error");  // 2^53
+  EXPECT_EQ(ErrorOf("[t]\nx = -9007199254740993\n", number),
+            "in.toml:2: key 't.x': expected a number (an integer within +-2^53), got integer -9007199254740993");
+  EXPECT_EQ(ErrorOf("[t]\nv = [1, 9223372036854775807]\n", [](const TomlTableReader& t) { t.Numbers("v", 2); }),
+            "in.toml:2: key 't.v': expected an array of 2 numbers, got an array [ 1, 9223372036854775807 ]");
+}
+
+TEST(TomlTableReader, TablesMustNotBeEmpty) {
+  const auto tables = [](const TomlTableReader& t) { t.Tables("a"); };
+  EXPECT_EQ(ErrorOf("[t]\na = [{ x = 1 }]\n", tables), "no error");
+  EXPECT_EQ(ErrorOf("[t]\na = []\n", tables),
+            "in.toml:2: key 't.a': expected an array of tables ([[t.a]]), got an array []");
 }
 
 TEST(TomlTableReader, RejectUnknownCountsTheKeysRead) {
