@@ -40,6 +40,13 @@ class CommandRegistry {
   std::vector<Entry> entries_;
 };
 
+// The `--robot SIDECAR.toml` option every command that simulates the robot has (read it with
+// LoadRobotOption, apps/output.h).
+inline CLI::Option* AddRobotOption(CLI::App* command, std::string* sidecar_path) {
+  return command->add_option("--robot", *sidecar_path,
+                             "Robot sidecar TOML (default: the NAO V5 in robot_model/data)");
+}
+
 // One function per module; each is defined in its own .cc file.
 void RegisterRobotCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterSimCommand(CLI::App& app, CommandRegistry& registry);

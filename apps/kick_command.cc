@@ -111,7 +111,7 @@ void RegisterKickCommand(CLI::App& app, CommandRegistry& registry) {
   kick->add_option("--trace-trial", o->trace_trial, "Trace this trial instead of trial 0 (implies --trace)")
       ->check(CLI::NonNegativeNumber);
   kick->add_flag("--json", o->json, "Print summary.json on stdout");
-  kick->add_option("--robot", o->robot, "Robot sidecar TOML (default: the NAO V5 in robot_model/data)");
+  AddRobotOption(kick, &o->robot);
   kick->add_option("--name", o->name,
                    "Condition name, which the trial seeds derive from (default <kick>_<leg>; a suite "
                    "condition's name replays its trials)");

@@ -73,12 +73,6 @@ struct MotorFitOptions {
   bool fixed_rest = false;
 };
 
-std::string Format(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), format, value);
-  return buffer;
-}
-
 // "value +- sd" with the given printf format, or "value +- inf".
 std::string WithError(const char* format, double value, double sd) {
   if (!std::isfinite(sd)) return Format(format, value) + " +- inf";
@@ -260,7 +254,7 @@ struct SimulatedRobotOptions {
 };
 
 void AddSimulatedRobotOptions(CLI::App* app, SimulatedRobotOptions* o) {
-  app->add_option("--robot", o->robot, "robot sidecar TOML (default: the NAO V5 description)");
+  AddRobotOption(app, &o->robot);
   app->add_option("--family-seed", o->family_seed,
                   "seed of the simulated robot family (robot-to-robot variation, worn motors)")
       ->capture_default_str();
@@ -339,7 +333,7 @@ std::string DescribeRobot(const hn::RobotVariant& robot) {
 json SimContext(const std::string& program, uint64_t seed, const SimulatedRobotOptions& o) {
   json context = ContextBlock(Threads(), seed);
   context["program"] = program;
-  context["robot"] = o.robot.empty() ? robot_model::DefaultSidecarPath() : o.robot;
+  context["robot"] = RobotSidecarPath(o.robot);
   context["family_seed"] = o.family_seed;
   context["rig"] = "suspended: torso held at 0.6 m, legs hanging free, stand pose";
   context["encoder_noise"] = !o.no_noise;

@@ -73,8 +73,18 @@ void WarnIfNotRelease() {
   }
 }
 
+std::string Format(const char* format, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), format, value);
+  return buffer;
+}
+
+std::string RobotSidecarPath(const std::string& option) {
+  return option.empty() ? robot_model::DefaultSidecarPath() : option;
+}
+
 robot_model::RobotModel LoadRobotOption(const std::string& sidecar_path) {
-  return robot_model::LoadRobotModel(sidecar_path.empty() ? robot_model::DefaultSidecarPath() : sidecar_path);
+  return robot_model::LoadRobotModel(RobotSidecarPath(sidecar_path));
 }
 
 Eigen::Vector2d ParsePair(const std::string& option, const std::string& value) {

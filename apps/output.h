@@ -32,9 +32,13 @@ nlohmann::json ContextBlock(int threads, uint64_t seed);
 // from Debug builds are meaningless).
 void WarnIfNotRelease();
 
-// The robot of a `--robot SIDECAR.toml` option: the given sidecar, or the default NAO V5
-// (robot_model::DefaultSidecarPath()) when the option is empty.
+// The sidecar of a `--robot SIDECAR.toml` option: the given path, or the default NAO V5
+// (robot_model::DefaultSidecarPath()) when the option is empty; and the robot it describes.
+std::string RobotSidecarPath(const std::string& option);
 robot_model::RobotModel LoadRobotOption(const std::string& sidecar_path);
+
+// `value` printed with the printf `format` ("%.3g"), as a string.
+std::string Format(const char* format, double value);
 
 // Parses "x,y" (two numbers separated by a comma) for option `option`; throws
 // std::invalid_argument naming the option and the value.

@@ -90,7 +90,7 @@ void RegisterRobotCommand(CLI::App& app, CommandRegistry& registry) {
   CLI::App* info = robot->add_subcommand("info", "Total mass, CoM and link origins in the torso frame, joints with limits");
   info->add_option("--pose", o->pose, "Configuration: zero (all joints 0) or a pose of the sidecar (stand)")
       ->capture_default_str();
-  info->add_option("--robot", o->robot, "Robot sidecar TOML (default: the NAO V5 in robot_model/data)");
+  AddRobotOption(info, &o->robot);
   info->add_flag("--json", o->json, "Machine-readable output on stdout");
   registry.Add(info, [o] { return RunRobotInfo(*o); });
 }

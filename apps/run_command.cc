@@ -108,7 +108,7 @@ int RunSuite(const RunOptions& o) {
     return 0;
   }
   WarnIfNotRelease();
-  const std::string sidecar = o.robot.empty() ? robot_model::DefaultSidecarPath() : o.robot;
+  const std::string sidecar = RobotSidecarPath(o.robot);
   const robot_model::RobotModel model = LoadRobotOption(o.robot);
 
   fs::path out = fs::path(o.out.empty() ? "results/" + suite.name : o.out).lexically_normal();
@@ -231,7 +231,7 @@ void RegisterRunCommand(CLI::App& app, CommandRegistry& registry) {
   run->add_flag("--restart", o->restart, "Discard an unfinished earlier run instead of resuming it");
   run->add_flag("--json", o->json, "Print summary.json on stdout");
   run->add_flag("--dry-run", o->dry_run, "Validate the suite and print what it would run; run nothing");
-  run->add_option("--robot", o->robot, "Robot sidecar TOML (default: the NAO V5 in robot_model/data)");
+  AddRobotOption(run, &o->robot);
   registry.Add(run, [o] { return RunSuite(*o); });
 }
 

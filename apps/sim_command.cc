@@ -117,7 +117,7 @@ void RegisterSimCommand(CLI::App& app, CommandRegistry& registry) {
                   "Rolling resistance as a constant deceleration")->capture_default_str();
   sim->add_flag("--no-noise", o->no_noise, "Sensors without noise (quantisation only)");
   sim->add_option("--trace", o->trace, "Write a per-cycle CSV trace to this file");
-  sim->add_option("--robot", o->robot, "Robot sidecar TOML (default: the NAO V5 in robot_model/data)");
+  AddRobotOption(sim, &o->robot);
   sim->add_flag("--json", o->json, "Machine-readable summary on stdout");
   registry.Add(sim, [o] { return RunSim(*o); });
 }

@@ -30,6 +30,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/command.h"
+#include "apps/output.h"
 #include "stats/csv_table.h"
 #include "stats/descriptive.h"
 #include "stats/kick_statistics.h"
@@ -60,12 +61,6 @@ struct StatsOptions {
   std::string file_y;
   std::string column = "distance_m";
 };
-
-std::string Format(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), format, value);
-  return buffer;
-}
 
 json Context(const std::string& command, const std::string& file) {
   return {{"program", "kickbench stats " + command},
@@ -331,9 +326,7 @@ int RunWelch(const StatsOptions& o) {
   const stats::WelchResult two_sided =
       WithFile(o.file + ", " + o.file_y, [&] { return stats::WelchTTest(y, x, stats::Alternative::kTwoSided); });
   const stats::WelchResult greater = stats::WelchTTest(y, x, stats::Alternative::kGreater);
-  struct {
-    double t, df, p_two_sided, p_greater;
-  } r{two_sided.t, two_sided.df, two_sided.p_value, greater.p_value};
+  const double mean_x = stats::Mean(x), mean_y = stats::Mean(y);
   if (o.json) {
     json out;
     out["context"] = Context("welch", o.file);
@@ -341,20 +334,20 @@ int RunWelch(const StatsOptions& o) {
     out["column"] = o.column;
     out["n_x"] = x.size();
     out["n_y"] = y.size();
-    out["mean_x"] = stats::Mean(x);
-    out["mean_y"] = stats::Mean(y);
-    out["t"] = r.t;
-    out["df"] = r.df;
-    out["p_two_sided"] = r.p_two_sided;
-    out["p_greater"] = r.p_greater;
+    out["mean_x"] = mean_x;
+    out["mean_y"] = mean_y;
+    out["t"] = two_sided.t;
+    out["df"] = two_sided.df;
+    out["p_two_sided"] = two_sided.p_value;
+    out["p_greater"] = greater.p_value;
     std::cout << out.dump(2) << "\n";
     return 0;
   }
   std::printf("Welch t test of %s: X = %s (n %d, mean %.4g), Y = %s (n %d, mean %.4g)\n",
-              o.column.c_str(), o.file.c_str(), static_cast<int>(x.size()), stats::Mean(x),
-              o.file_y.c_str(), static_cast<int>(y.size()), stats::Mean(y));
-  std::printf("  t = %.4g, df = %.4g, p (two-sided) = %.4g, p (mean Y > mean X) = %.4g\n", r.t,
-              r.df, r.p_two_sided, r.p_greater);
+              o.column.c_str(), o.file.c_str(), static_cast<int>(x.size()), mean_x,
+              o.file_y.c_str(), static_cast<int>(y.size()), mean_y);
+  std::printf("  t = %.4g, df = %.4g, p (two-sided) = %.4g, p (mean Y > mean X) = %.4g\n", two_sided.t,
+              two_sided.df, two_sided.p_value, greater.p_value);
   std::fflush(stdout);
   return 0;
 }

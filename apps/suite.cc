@@ -59,26 +59,31 @@ struct Settings {
 const std::set<std::string> kSettingKeys = {"kick", "leg", "ball_offset_mm", "speed_fraction", "trace",
                                             "perturbations"};
 
-// Suite key -> conversion to SI of the distribution-valued perturbations. Written as the
-// built-in defaults are (0.005 m, 0.5 * M_PI / 180 rad), so that a suite stating the defaults
-// runs bit for bit the trials of `kickbench kick`.
+// The distribution-valued perturbations: suite key, conversion to SI, and the field of
+// harness::Perturbations. Written as the built-in defaults are (0.005 m, 0.5 * M_PI / 180
+// rad), so that a suite stating the defaults runs bit for bit the trials of `kickbench kick`.
 using ToSi = double (*)(double);
-const std::map<std::string, ToSi>& DistributionKeys() {
+struct DistributionKey {
+  const char* key;
+  ToSi to_si;
+  harness::Distribution harness::Perturbations::*field;
+};
+const std::vector<DistributionKey>& DistributionKeys() {
   static const ToSi mm = [](double v) { return v / 1000; };
   static const ToSi deg = [](double v) { return v * M_PI / 180; };
   static const ToSi one = [](double v) { return v; };
-  static const std::map<std::string, ToSi> keys = {
-      {"ball_placement_mm", mm}, {"ball_perception_mm", mm}, {"initial_joint_deg", deg},
-      {"actuator_gain", one},    {"actuator_torque", one},   {"rolling_deceleration", one}};
+  using P = harness::Perturbations;
+  static const std::vector<DistributionKey> keys = {
+      {"ball_placement_mm", mm, &P::ball_placement},   {"ball_perception_mm", mm, &P::ball_perception},
+      {"initial_joint_deg", deg, &P::initial_joint},   {"actuator_gain", one, &P::actuator_gain},
+      {"actuator_torque", one, &P::actuator_torque},   {"rolling_deceleration", one, &P::rolling_deceleration}};
   return keys;
 }
 
 Settings ReadSettings(const TomlTableReader& t) {
   Settings s;
-  if (t.Has("kick")) s.kick = t.Choice("kick", {"keyframe", "dmp"}) == "dmp" ? kickstack::KickType::kDmp
-                                                                             : kickstack::KickType::kKeyframe;
-  if (t.Has("leg")) s.leg = t.Choice("leg", {"left", "right"}) == "left" ? robot_model::Side::kLeft
-                                                                       : robot_model::Side::kRight;
+  if (t.Has("kick")) s.kick = ParseKickType(t.Dotted("kick"), t.Choice("kick", {"keyframe", "dmp"}));
+  if (t.Has("leg")) s.leg = ParseLeg(t.Dotted("leg"), t.Choice("leg", {"left", "right"}));
   if (t.Has("ball_offset_mm")) {
     const std::vector<double> v = t.Numbers("ball_offset_mm", 2);
     if (std::fabs(v[0]) > 500 || std::fabs(v[1]) > 500) t.Fail("ball_offset_mm", "[x, y] within +-500 mm");
@@ -92,9 +97,9 @@ Settings ReadSettings(const TomlTableReader& t) {
   if (t.Has("perturbations")) {
     const TomlTableReader p = t.Table("perturbations");
     std::set<std::string> allowed = {"worn_joint_probability", "sensor_noise"};
-    for (const auto& [key, to_si] : DistributionKeys()) {
-      allowed.insert(key);
-      if (p.Has(key)) s.distributions[key] = ReadDistribution(p, key, to_si);
+    for (const DistributionKey& k : DistributionKeys()) {
+      allowed.insert(k.key);
+      if (p.Has(k.key)) s.distributions[k.key] = ReadDistribution(p, k.key, k.to_si);
     }
     p.RejectUnknown(allowed);
     if (p.Has("worn_joint_probability")) s.worn_joint_probability = p.NumberInRange("worn_joint_probability", 0, 1);
@@ -110,15 +115,11 @@ T Pick(const std::optional<T>& own, const std::optional<T>& fallback, const T& b
 
 harness::Perturbations ResolvePerturbations(const Settings& own, const Settings& defaults) {
   harness::Perturbations p;  // the built-in defaults
-  const std::map<std::string, harness::Distribution*> fields = {
-      {"ball_placement_mm", &p.ball_placement},   {"ball_perception_mm", &p.ball_perception},
-      {"initial_joint_deg", &p.initial_joint},    {"actuator_gain", &p.actuator_gain},
-      {"actuator_torque", &p.actuator_torque},    {"rolling_deceleration", &p.rolling_deceleration}};
-  for (const auto& [key, field] : fields) {
-    if (auto it = own.distributions.find(key); it != own.distributions.end()) {
-      *field = it->second;
-    } else if (auto d = defaults.distributions.find(key); d != defaults.distributions.end()) {
-      *field = d->second;
+  for (const DistributionKey& k : DistributionKeys()) {
+    if (auto it = own.distributions.find(k.key); it != own.distributions.end()) {
+      p.*k.field = it->second;
+    } else if (auto d = defaults.distributions.find(k.key); d != defaults.distributions.end()) {
+      p.*k.field = d->second;
     }
   }
   p.worn_joint_probability = Pick(own.worn_joint_probability, defaults.worn_joint_probability,
@@ -200,7 +201,6 @@ Suite ParseSuite(const std::string& text, const std::string& source) {
     if (c.Has("reference")) sc.reference = ReadReference(c.Table("reference"));
     suite.conditions.push_back(sc);
   }
-  if (suite.conditions.empty()) top.Fail("conditions", "at least one [[conditions]] entry");
 
   if (top.Has("comparisons")) {
     for (const TomlTableReader& c : top.Tables("comparisons")) {

@@ -4,17 +4,12 @@
 #include <cstdio>
 #include <sstream>
 
+#include "apps/output.h"
 #include "stats/reported_statistics.h"
 #include "stats/welch.h"
 
 namespace kickbench::apps {
 namespace {
-
-std::string Format(const char* fmt, double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, x);
-  return buf;
-}
 
 // A p-value: 3 significant digits.
 std::string P(double p) { return Format("%.3g", p); }

@@ -132,6 +132,11 @@ KickEngine::KickEngine(std::shared_ptr<const KickEngineResources> resources, con
                                 std::to_string(request.speed_fraction));
   }
   q_upper_ = res_->model->Pose("stand");
+  // The kick leg's joints the swing pacing scales; HipYawPitch (index 0) is shared with the
+  // support leg and left alone.
+  const robot_model::LegGeometry& kick = res_->balancer->leg(request.kick_leg);
+  paced_joints_.assign(kick.joint_index.begin() + 1, kick.joint_index.end());
+  kick_reach_ = LegReach(kick, res_->params.kick_min_knee_rad);
 }
 
 std::string KickEngine::Phase() const {
@@ -163,7 +168,6 @@ void KickEngine::Start(const ControllerInput& input) {
   const Eigen::Isometry3d X_TK = robot_model::FramePose(model, X_TL, kick.sole_frame);
   const Eigen::Isometry3d X_ST = X_TS.inverse();
   X_ST_ = X_ST;
-  has_X_ST_ = true;
   p_SKickZero_ = (X_ST * X_TK).translation();
   const Eigen::Vector3d com_S = X_ST * robot_model::ComputeCenterOfMass(model, X_TL);
   com_height_ = com_S.z();
@@ -376,10 +380,10 @@ Eigen::VectorXd KickEngine::Step(const ControllerInput& input) {
   }
 
   // --- the swinging kick sole within the kick leg's reach (from last cycle's torso pose) ---
-  if (p.kick_min_knee_rad > 0 && has_X_ST_ && (state_ == State::kKick || state_ == State::kBackSwing)) {
+  if (p.kick_min_knee_rad > 0 && (state_ == State::kKick || state_ == State::kBackSwing)) {
     const robot_model::LegGeometry& kick = res_->balancer->leg(request_.kick_leg);
     const Eigen::Vector3d p_SSole = p_SKickZero_ + foot_K0_;
-    foot_K0_ = WithinReach(kick, X_ST_ * kick.p_THip, p_SSole, LegReach(kick, p.kick_min_knee_rad)) -
+    foot_K0_ = WithinReach(kick, X_ST_ * kick.p_THip, p_SSole, kick_reach_) -
                p_SKickZero_;
   }
 
@@ -389,19 +393,14 @@ Eigen::VectorXd KickEngine::Step(const ControllerInput& input) {
   wb.p_SCom = com_target_;
   wb.X_SK = Translation(p_SKickZero_ + foot_K0_);
   wb.q_upper = q_upper_;
-  wb.has_initial_X_ST = has_X_ST_;
+  wb.has_initial_X_ST = true;  // Start() set X_ST_
   wb.X_ST_initial = X_ST_;
   const WholeBodyBalanceResult result = res_->balancer->Solve(wb);
   X_ST_ = result.X_ST;
-  const Eigen::VectorXd previous = command_;
-  command_ = result.q;
-  if (dmp_kick && p.swing_speed_fraction > 0 && previous.size() == command_.size() &&
-      (state_ == State::kKick || state_ == State::kBackSwing || state_ == State::kLower)) {
-    // HipYawPitch (index 0) is shared with the support leg and left alone.
-    const robot_model::LegGeometry& kick = res_->balancer->leg(request_.kick_leg);
-    const std::vector<int> joints(kick.joint_index.begin() + 1, kick.joint_index.end());
-    command_ = PacedStep(model, previous, command_, joints, p.swing_speed_fraction, dt);
-  }
+  const bool paced = dmp_kick && p.swing_speed_fraction > 0 &&
+                     (state_ == State::kKick || state_ == State::kBackSwing || state_ == State::kLower);
+  command_ = paced ? PacedStep(model, command_, result.q, paced_joints_, p.swing_speed_fraction, dt)
+                   : result.q;
   if (p.sole_flat_gain > 0 && (state_ == State::kKick || state_ == State::kBackSwing ||
                                state_ == State::kLower || state_ == State::kReturn)) {
     // The support sole's tilt against the floor (IMU minus model) is turned back by the ankle.
@@ -412,7 +411,6 @@ Eigen::VectorXd KickEngine::Step(const ControllerInput& input) {
     command_[sup.joint_index[5]] -= p.sole_flat_gain * roll / d.x();
     command_[sup.joint_index[4]] -= p.sole_flat_gain * pitch / d.y();
     command_ = model.ClampToLimits(command_);
-    trace_.sole_tilt = TorsoTilt{roll, pitch};
   }
   estimator_.RecordCommand(command_);
 

@@ -187,7 +187,6 @@ struct KickEngineTrace {
   Eigen::Vector3d com_estimate = Eigen::Vector3d::Zero();
   Eigen::Vector3d kick_foot = Eigen::Vector3d::Zero();  // kick sole position in S
   TorsoTilt torso_command;  // torso roll and pitch in S of the command (whole-body balance)
-  TorsoTilt sole_tilt;      // the support sole's estimated tilt against the floor (sole-flat correction)
 };
 
 class KickEngine : public Controller {
@@ -232,9 +231,10 @@ class KickEngine : public Controller {
   Eigen::Vector3d lower_from_ = Eigen::Vector3d::Zero();
   int extra_cycles_done_ = 0;
   Eigen::Vector3d com_target_ = Eigen::Vector3d::Zero();
-  bool has_X_ST_ = false;
   Eigen::Isometry3d X_ST_ = Eigen::Isometry3d::Identity();
   Eigen::VectorXd q_upper_, command_;
+  std::vector<int> paced_joints_;  // kick leg, HipRoll to AnkleRoll (swing pacing)
+  double kick_reach_ = 0.0;        // LegReach(kick_min_knee_rad) of the kick leg
   KickEngineTrace trace_;
 };
 

@@ -44,18 +44,17 @@ SwingRun RunFullSpeedSeed2Trial13(double swing_speed_fraction) {
   const robot_model::LegGeometry leg = robot_model::GetLegGeometry(model, robot_model::Side::kLeft);
   const double dt = model.actuation().control_period;
   SwingRun run;
+  const auto in_swing = [](const std::string& phase) {
+    return phase == "kick" || phase == "back_swing" || phase == "lower";
+  };
   Eigen::VectorXd previous;
-  std::string previous_phase;
+  bool previous_in_swing = false;
   run.outcome = RunTrial(model, spec, factory,
                          [&](const SimWorld&, const kickstack::Controller& c, const SensorReading&,
                              const Eigen::VectorXd& command) {
-                           const std::string phase = c.Phase();
                            // Steps within the swing (both cycles in kick, back_swing or lower).
-                           const bool swing = [](const std::string& s) {
-                             return s == "kick" || s == "back_swing" || s == "lower";
-                           }(phase) && (previous_phase == "kick" || previous_phase == "back_swing" ||
-                                        previous_phase == "lower");
-                           if (swing) {
+                           const bool swing = in_swing(c.Phase());
+                           if (swing && previous_in_swing) {
                              for (int j = 1; j < 6; ++j) {
                                const int i = leg.joint_index[j];
                                const double limit = model.joints()[i].actuator.velocity_limit * dt;
@@ -64,7 +63,7 @@ SwingRun RunFullSpeedSeed2Trial13(double swing_speed_fraction) {
                              }
                            }
                            previous = command;
-                           previous_phase = phase;
+                           previous_in_swing = swing;
                          });
   return run;
 }
