@@ -41,7 +41,8 @@ harness::TrialSpec KickSetup::Spec(const KickCondition& c, uint64_t suite_seed, 
   harness::TrialSpec s;
   s.condition = c.name;
   s.index = index;
-  s.seed = harness::TrialSeed(suite_seed, c.name, index);
+  s.seed = harness::TrialSeed(suite_seed, c.mirror_of.empty() ? c.name : c.mirror_of, index);
+  s.mirrored = !c.mirror_of.empty();
   s.p_WBall = resources_->NominalBall(c.leg) + c.ball_offset;
   s.kick_direction = 0.0;
   s.perturbations = c.perturbations;

@@ -25,6 +25,9 @@ struct KickCondition {
   double speed_fraction = 1.0;
   harness::Perturbations perturbations;
   harness::WorldConfig world;  // physics settings (before the trial's perturbations)
+  // The mirror image of another condition's trials (suite key `mirror_of`): the trial seeds
+  // of condition `mirror_of`, its perturbations mirrored (harness::TrialSpec::mirrored).
+  std::string mirror_of;
 };
 
 // A condition name names a directory and a CSV cell, and seeds the trials: 1-64 letters,

@@ -29,6 +29,7 @@
 #include "apps/suite.h"
 #include "apps/suite_report.h"
 #include "kickstack/keyframe_kick.h"
+#include "robot_model/mirror.h"
 #include "stats/csv_table.h"
 
 namespace kickbench::apps {
@@ -53,6 +54,7 @@ struct RunOptions {
 void PrintPlan(const Suite& suite) {
   std::printf("suite %s (%s, hash %s): %d kicks per condition, seed %llu\n", suite.name.c_str(), suite.path.c_str(),
               suite.hash.c_str(), suite.trials, static_cast<unsigned long long>(suite.seed));
+  if (suite.mirror_symmetric_robot) std::printf("  on the mirror-symmetric robot (left side mirrored to the right)\n");
   for (const SuiteCondition& sc : suite.conditions) {
     const KickCondition& c = sc.condition;
     const harness::Perturbations& p = c.perturbations;
@@ -60,6 +62,7 @@ void PrintPlan(const Suite& suite) {
                 kickstack::KickTypeName(c.kick), robot_model::SideName(c.leg), c.ball_offset.x() * 1e3,
                 c.ball_offset.y() * 1e3, c.speed_fraction, sc.trace ? ", trace" : "",
                 sc.reference ? ", with reference values" : "");
+    if (!c.mirror_of.empty()) std::printf("    the mirror image of %s's trials (its seeds)\n", c.mirror_of.c_str());
     std::printf("    ball placement %s m, perception %s m, initial joints %s rad, actuator gain %s, torque %s, "
                 "rolling deceleration %s, worn joints p = %g, sensor noise %s\n",
                 p.ball_placement.Describe().c_str(), p.ball_perception.Describe().c_str(),
@@ -109,7 +112,9 @@ int RunSuite(const RunOptions& o) {
   }
   WarnIfNotRelease();
   const std::string sidecar = RobotSidecarPath(o.robot);
-  const robot_model::RobotModel model = LoadRobotOption(o.robot);
+  const robot_model::RobotModel model = suite.mirror_symmetric_robot
+                                            ? robot_model::MirrorSymmetricModel(LoadRobotOption(o.robot))
+                                            : LoadRobotOption(o.robot);
 
   fs::path out = fs::path(o.out.empty() ? "results/" + suite.name : o.out).lexically_normal();
   if (out.filename().empty()) out = out.parent_path();
@@ -137,6 +142,7 @@ int RunSuite(const RunOptions& o) {
   const KickSetup setup(model);
   nlohmann::json context = ContextBlock(o.threads, suite.seed);
   context["suite"] = {{"name", suite.name}, {"path", suite.path}, {"hash", suite.hash}, {"trials", suite.trials}};
+  context["robot"] = model.name();
   const bool tty = ::isatty(2);
   const int n = static_cast<int>(suite.conditions.size());
   const auto start = std::chrono::steady_clock::now();

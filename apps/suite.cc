@@ -1,5 +1,7 @@
 #include "apps/suite.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -164,13 +166,14 @@ Suite ParseSuite(const std::string& text, const std::string& source) {
   suite.hash = ContentHash(text);
 
   const TomlTableReader head = top.Table("suite");
-  head.RejectUnknown({"name", "title", "trials", "seed", "reference"});
+  head.RejectUnknown({"name", "title", "trials", "seed", "reference", "mirror_symmetric_robot"});
   suite.name = head.String("name");
   CheckName(head, "name", suite.name);
   suite.title = head.Has("title") ? head.String("title") : suite.name;
   suite.reference = head.Has("reference") ? head.String("reference") : "";
   suite.trials = static_cast<int>(head.Integer("trials", 1, 100000));
   suite.seed = static_cast<uint64_t>(head.Integer("seed", 0, INT64_MAX));
+  if (head.Has("mirror_symmetric_robot")) suite.mirror_symmetric_robot = head.Boolean("mirror_symmetric_robot");
 
   Settings defaults;
   if (top.Has("defaults")) {
@@ -182,7 +185,7 @@ Suite ParseSuite(const std::string& text, const std::string& source) {
   std::set<std::string> names;
   for (const TomlTableReader& c : top.Tables("conditions")) {
     std::set<std::string> allowed = kSettingKeys;
-    allowed.insert({"name", "label", "reference"});
+    allowed.insert({"name", "label", "reference", "mirror_of"});
     c.RejectUnknown(allowed);
     SuiteCondition sc;
     sc.condition.name = c.String("name");
@@ -199,6 +202,14 @@ Suite ParseSuite(const std::string& text, const std::string& source) {
     sc.condition.perturbations = ResolvePerturbations(own, defaults);
     sc.trace = Pick(own.trace, defaults.trace, false);
     if (c.Has("reference")) sc.reference = ReadReference(c.Table("reference"));
+    if (c.Has("mirror_of")) {
+      const std::string& of = sc.condition.mirror_of = c.String("mirror_of");
+      const auto it = std::find_if(suite.conditions.begin(), suite.conditions.end(),
+                                   [&](const SuiteCondition& o) { return o.condition.name == of; });
+      if (it == suite.conditions.end() || it->condition.leg == sc.condition.leg || !it->condition.mirror_of.empty()) {
+        c.Fail("mirror_of", "the name of an earlier condition of the other leg that is not itself a mirror");
+      }
+    }
     suite.conditions.push_back(sc);
   }
 

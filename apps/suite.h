@@ -2,14 +2,15 @@
 // (format: docs/suites.md; the paper's suites: experiments/table3.toml, table4.toml).
 //
 //   [suite]      name, title, trials (per condition), seed, reference (where published
-//                values come from, optional)
+//                values come from, optional), mirror_symmetric_robot (optional, false)
 //   [defaults]   any condition setting; conditions override it key by key
 //   [[conditions]] name, label (optional), settings, [conditions.reference] (optional
 //                published values to show beside ours)
 //   [[comparisons]] Welch t-tests between two conditions (optional)
 // Condition settings: kick ("keyframe" | "dmp"), leg ("left" | "right"), ball_offset_mm
 // ([x, y]), speed_fraction, trace, and [perturbations] (distributions in the units their
-// names carry). kick and leg are required (in the condition or the defaults); the others
+// names carry); in a condition only: mirror_of (another condition of the other leg, whose
+// seeds this one uses with mirrored perturbations). kick and leg are required (in the condition or the defaults); the others
 // default as documented. Unknown keys, wrong types and out-of-range values are errors
 // naming the file, line, key, expected and received value (std::invalid_argument).
 #pragma once
@@ -58,6 +59,9 @@ struct Suite {
   std::string reference;  // where the reference values come from ("" if none)
   int trials = 0;
   uint64_t seed = 0;
+  // Run on robot_model::MirrorSymmetricModel of the robot (its left side mirrored to the
+  // right): the plant of left/right symmetry studies.
+  bool mirror_symmetric_robot = false;
   std::vector<SuiteCondition> conditions;
   std::vector<SuiteComparison> comparisons;
 };

@@ -12,6 +12,7 @@
 
 #include "harness/random.h"
 #include "robot_model/leg_ik.h"
+#include "robot_model/mirror.h"
 
 namespace kickbench::harness {
 namespace {
@@ -33,16 +34,14 @@ LegParts FindLegParts(const robot_model::RobotModel& model) {
   return parts;
 }
 
-// Bottom corners of the feet's collision boxes that touch the floor (within 5 mm), in W.
+// The points of the feet's collision shapes (ShapeEdgePoints) within 5 mm of the floor, in W.
 std::vector<Eigen::Vector2d> SupportPoints(const robot_model::RobotModel& model, const LegParts& legs,
                                            const std::vector<Eigen::Isometry3d>& X_WL) {
   std::vector<Eigen::Vector2d> points;
   for (int i : legs.foot_links) {
     for (const robot_model::CollisionShape& s : model.links()[i].collisions) {
-      if (s.type != robot_model::CollisionShape::Type::kBox) continue;
-      const auto corners = robot_model::BoxCorners(s);
-      for (int c = 0; c < 4; ++c) {  // the bottom face
-        const Eigen::Vector3d p = X_WL[i] * s.X_LS * corners[c];
+      for (const Eigen::Vector3d& p_SEdge : robot_model::ShapeEdgePoints(s)) {
+        const Eigen::Vector3d p = X_WL[i] * s.X_LS * p_SEdge;
         if (p.z() < 0.005) points.push_back(p.head<2>());
       }
     }
@@ -116,26 +115,39 @@ TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spe
   // not change the others.
   WorldConfig config = spec.world;
   config.sensor_noise = pert.sensor_noise;
+  config.mirrored_noise = spec.mirrored;
   config.ball.rolling_deceleration *= std::max(0.0, 1.0 + pert.rolling_deceleration.Sample(rng));
+  // Draw j goes to joint mirror[j].joint (itself unless spec.mirrored).
+  std::vector<robot_model::JointMirror> mirror(model.num_joints());
+  for (int j = 0; j < model.num_joints(); ++j) mirror[j] = {j, 1.0};
+  if (spec.mirrored) mirror = robot_model::JointMirrorMap(model);
+  const double lateral = spec.mirrored ? -1.0 : 1.0;
   std::vector<JointVariation> variation(model.num_joints());
   for (int j = 0; j < model.num_joints(); ++j) {
-    variation[j].gain_scale = std::max(0.2, 1.0 + pert.actuator_gain.Sample(rng));
-    variation[j].torque_scale = std::max(0.2, 1.0 + pert.actuator_torque.Sample(rng));
+    JointVariation& v = variation[mirror[j].joint];
+    v.gain_scale = std::max(0.2, 1.0 + pert.actuator_gain.Sample(rng));
+    v.torque_scale = std::max(0.2, 1.0 + pert.actuator_torque.Sample(rng));
     const bool worn = rng.Uniform() < pert.worn_joint_probability;
-    if (worn && legs.is_leg_joint[j]) {
-      variation[j].delay_cycles = model.actuation().delay_cycles + 1;
-    }
+    if (worn && legs.is_leg_joint[mirror[j].joint]) v.delay_cycles = model.actuation().delay_cycles + 1;
   }
   Eigen::VectorXd q0 = model.Pose(spec.initial_pose);
   for (int j = 0; j < model.num_joints(); ++j) {
     const double noise = pert.initial_joint.Sample(rng);
-    if (legs.is_leg_joint[j]) q0[j] += noise;
+    if (legs.is_leg_joint[mirror[j].joint]) q0[mirror[j].joint] += mirror[j].sign * noise;
+  }
+  // A coupled joint follows its leader (RHipYawPitch = LHipYawPitch); in the mirror image the
+  // leader takes the value drawn for the follower's mirror, which is the leader itself.
+  for (int j = 0; spec.mirrored && j < model.num_joints(); ++j) {
+    const robot_model::Joint& joint = model.joints()[j];
+    if (joint.mimic_joint >= 0 && mirror[joint.mimic_joint].joint == j) {
+      q0[joint.mimic_joint] = (q0[j] - joint.mimic_offset) / joint.mimic_multiplier;
+    }
   }
   q0 = model.ClampToLimits(q0);
   // y before x: the order of the first release (kept so that its results stay reproducible).
-  const double ball_offset_y = pert.ball_placement.Sample(rng);
+  const double ball_offset_y = lateral * pert.ball_placement.Sample(rng);
   const Eigen::Vector2d ball_offset(pert.ball_placement.Sample(rng), ball_offset_y);
-  const double perception_y = pert.ball_perception.Sample(rng);
+  const double perception_y = lateral * pert.ball_perception.Sample(rng);
   const Eigen::Vector2d perception(pert.ball_perception.Sample(rng), perception_y);
 
   TrialOutcome out;

@@ -62,6 +62,11 @@ struct TrialSpec {
   double ball_rest_speed = 0.002;           // m/s: at rest below this for 0.1 s
   Perturbations perturbations;
   WorldConfig world;                        // ball and physics (before perturbation)
+  // Draw the mirror image (robot_model/mirror.h) of this seed's perturbations and sensor
+  // noise: per-joint draws go to the mirror joint (roll and yaw offsets negated), lateral ball
+  // offsets change sign. On a mirror-symmetric model, the right kick with the left kick's
+  // seed and `mirrored` is then the left kick's mirror image in every random input.
+  bool mirrored = false;
 };
 
 struct TrialOutcome {

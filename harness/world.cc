@@ -169,6 +169,7 @@ SimWorld::SimWorld(const robot_model::RobotModel& model, const WorldConfig& conf
   if (steps_per_cycle_ < 1 || std::abs(ratio - steps_per_cycle_) > 1e-9) {
     throw std::invalid_argument("world: the control period must be a whole number of physics steps");
   }
+  if (config.mirrored_noise) noise_mirror_ = robot_model::JointMirrorMap(model);
   armature_scale_.assign(model.num_joints(), 1.0);
   for (size_t j = 0; j < variation.size(); ++j) armature_scale_[j] = variation[j].armature_scale;
   extremes_.max_abs_torque = Eigen::VectorXd::Zero(model.num_joints());
@@ -376,13 +377,12 @@ void SimWorld::PlaceRobotStanding(const Eigen::VectorXd& q_in, double yaw,
                                   const Eigen::Vector2d& p_W_xy) {
   const Eigen::VectorXd q = model_.EnforceCoupling(q_in);
   const auto X_TL = robot_model::ComputeLinkPoses(model_, q);
-  // Lowest point of the feet's collision boxes, in the torso frame.
+  // Lowest point of the robot's collision shapes (their edge points), in the torso frame.
   double lowest = 0.0;
   for (int i = 0; i < model_.num_links(); ++i) {
     for (const robot_model::CollisionShape& s : model_.links()[i].collisions) {
-      if (s.type != robot_model::CollisionShape::Type::kBox) continue;
-      for (const Eigen::Vector3d& p_SCorner : robot_model::BoxCorners(s)) {
-        lowest = std::min(lowest, (X_TL[i] * s.X_LS * p_SCorner).z());
+      for (const Eigen::Vector3d& p_SEdge : robot_model::ShapeEdgePoints(s)) {
+        lowest = std::min(lowest, (X_TL[i] * s.X_LS * p_SEdge).z());
       }
     }
   }
@@ -453,10 +453,13 @@ SensorReading SimWorld::ReadSensors() {
   const double res = model_.encoder().resolution();
   const bool noise = config_.sensor_noise;
   r.joint_angles.resize(model_.num_joints());
+  Eigen::VectorXd encoder_noise = Eigen::VectorXd::Zero(model_.num_joints());
+  if (noise) {
+    for (int j = 0; j < model_.num_joints(); ++j) encoder_noise[j] = encoder_rng_.Gaussian(0.0, model_.encoder().noise_sd);
+    if (config_.mirrored_noise) encoder_noise = robot_model::MirrorConfiguration(noise_mirror_, encoder_noise);
+  }
   for (int j = 0; j < model_.num_joints(); ++j) {
-    double q = b.robot->getJointPos(j);
-    if (noise) q += encoder_rng_.Gaussian(0.0, model_.encoder().noise_sd);
-    r.joint_angles[j] = std::round(q / res) * res;
+    r.joint_angles[j] = std::round((b.robot->getJointPos(j) + encoder_noise[j]) / res) * res;
   }
   const RobotState s = robot_state();
   const Eigen::Matrix3d& R_WT = s.X_WT.linear();
@@ -474,10 +477,16 @@ SensorReading SimWorld::ReadSensors() {
   has_last_imu_velocity_ = true;
   r.accel = R_WT.transpose() * (a_W + Eigen::Vector3d(0, 0, config_.gravity));
   if (noise) {
-    r.torso_roll += imu_rng_.Gaussian(0.0, imu.angle_noise_sd);
-    r.torso_pitch += imu_rng_.Gaussian(0.0, imu.angle_noise_sd);
-    for (int i = 0; i < 3; ++i) r.gyro[i] += imu_rng_.Gaussian(0.0, imu.gyro_noise_sd);
-    for (int i = 0; i < 3; ++i) r.accel[i] += imu_rng_.Gaussian(0.0, imu.accel_noise_sd);
+    const double roll = imu_rng_.Gaussian(0.0, imu.angle_noise_sd);
+    const double pitch = imu_rng_.Gaussian(0.0, imu.angle_noise_sd);
+    Eigen::Vector3d gyro, accel;
+    for (int i = 0; i < 3; ++i) gyro[i] = imu_rng_.Gaussian(0.0, imu.gyro_noise_sd);
+    for (int i = 0; i < 3; ++i) accel[i] = imu_rng_.Gaussian(0.0, imu.accel_noise_sd);
+    const double m = config_.mirrored_noise ? -1.0 : 1.0;  // roll, yaw rates, lateral force
+    r.torso_roll += m * roll;
+    r.torso_pitch += pitch;
+    r.gyro += Eigen::Vector3d(m * gyro.x(), gyro.y(), m * gyro.z());
+    r.accel += Eigen::Vector3d(accel.x(), m * accel.y(), accel.z());
   }
   return r;
 }

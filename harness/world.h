@@ -21,6 +21,7 @@
 
 #include "harness/actuator.h"
 #include "harness/random.h"
+#include "robot_model/mirror.h"
 #include "robot_model/robot_model.h"
 
 namespace kickbench::harness {
@@ -72,6 +73,11 @@ struct WorldConfig {
   Actuation actuation = Actuation::kDcMotor;
   ContactSolver solver = ContactSolver::kPgs;
   bool sensor_noise = true;     // false: encoders quantise only, IMU exact
+  // Draw the mirror image of the sensor noise (robot_model/mirror.h): joint j's encoder draw
+  // goes to its mirror joint with the joint's sign, the IMU's roll, gyro x and z and accel y
+  // change sign. With TrialSpec::mirrored: a right kick sees the mirror image of the left
+  // kick's noise.
+  bool mirrored_noise = false;
   bool fixed_base = false;      // true: the torso is held in place (suspended robot)
   bool with_ball = true;
   bool ball_robot_contact = true;  // false: the ball passes through the robot (for tests)
@@ -221,6 +227,7 @@ class SimWorld {
   Eigen::Vector3d cop_moment_ = Eigen::Vector3d::Zero();  // sum of f_i p_i over the cycle
   std::unique_ptr<Bullet> bt_;
   Rng encoder_rng_, imu_rng_;
+  std::vector<robot_model::JointMirror> noise_mirror_;  // config_.mirrored_noise: joint map
   int64_t step_count_ = 0;
   int steps_per_cycle_ = 10;
   Eigen::Vector3d last_imu_velocity_ = Eigen::Vector3d::Zero();

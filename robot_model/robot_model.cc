@@ -97,6 +97,21 @@ std::array<Eigen::Vector3d, 8> BoxCorners(const CollisionShape& box) {
   return corners;
 }
 
+std::vector<Eigen::Vector3d> ShapeEdgePoints(const CollisionShape& shape, int rim_points) {
+  std::vector<Eigen::Vector3d> points;
+  if (shape.type == CollisionShape::Type::kBox) {
+    for (const Eigen::Vector3d& c : BoxCorners(shape)) points.push_back(c);
+  } else if (shape.type == CollisionShape::Type::kCylinder) {
+    for (const double z : {-0.5 * shape.length, 0.5 * shape.length}) {
+      for (int k = 0; k < rim_points; ++k) {
+        const double a = 2 * M_PI * k / rim_points;
+        points.emplace_back(shape.radius * std::cos(a), shape.radius * std::sin(a), z);
+      }
+    }
+  }
+  return points;
+}
+
 double EncoderParams::resolution() const { return 2.0 * M_PI / std::ldexp(1.0, bits); }
 
 RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Joint> joints,

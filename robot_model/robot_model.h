@@ -37,6 +37,12 @@ struct CollisionShape {
 // bit 2 -> +z half; corners 0-3 are the bottom face). In the link frame: box.X_LS * corner.
 std::array<Eigen::Vector3d, 8> BoxCorners(const CollisionShape& box);
 
+// Points on a shape's edges, in the shape's own frame, whose convex hull is the shape (boxes:
+// the 8 corners) or approximates it from inside (cylinders: `rim_points` on each end circle,
+// a 32-gon's flats lie 0.5 % of the radius inside the circle); none for spheres. For what
+// touches a plane: the lowest point, the support polygon.
+std::vector<Eigen::Vector3d> ShapeEdgePoints(const CollisionShape& shape, int rim_points = 32);
+
 struct Link {
   std::string name;
   int parent_joint = -1;  // index into joints(); -1 for the root (torso)

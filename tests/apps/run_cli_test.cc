@@ -72,7 +72,11 @@ TEST_F(RunCliTest, RejectsBadSuitesWithOneLineAndWritesNothing) {
   const std::string condition = "[[conditions]]\nname = \"a\"\nkick = \"dmp\"\nleg = \"left\"\n";
   const std::vector<Case> cases = {
       {std::string(kSuiteHead) + "speed = 2\n" + condition,
-       {"unknown key 'suite.speed'", "expected one of name, reference, seed, title, trials"}},
+       {"unknown key 'suite.speed'", "expected one of mirror_symmetric_robot, name, reference, seed, title, trials"}},
+      {std::string(kSuiteHead) + condition + "[[conditions]]\nname = \"b\"\nkick = \"dmp\"\nleg = \"left\"\nmirror_of = \"a\"\n",
+       {"key 'conditions[1].mirror_of'", "expected the name of an earlier condition of the other leg", "got string 'a'"}},
+      {std::string(kSuiteHead) + condition + "[[conditions]]\nname = \"b\"\nkick = \"dmp\"\nleg = \"right\"\nmirror_of = \"c\"\n",
+       {"key 'conditions[1].mirror_of'", "got string 'c'"}},
       {"[suite]\nname = \"small\"\ntrials = \"30\"\nseed = 5\n" + condition,
        {":3: key 'suite.trials'", "expected an integer in [1, 100000]", "got string '30'"}},
       {"[suite]\nname = \"small\"\ntrials = -3\nseed = 5\n" + condition,
@@ -102,6 +106,10 @@ TEST_F(RunCliTest, ThePapersSuitesAreValid) {
     EXPECT_THAT(r.out, HasSubstr(std::string("suite ") + name));
     EXPECT_THAT(r.out, HasSubstr("30 kicks per condition, seed 1"));
   }
+  const RunResult r = Run("run " KICKBENCH_SOURCE_DIR "/experiments/symmetry.toml --dry-run");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("on the mirror-symmetric robot"));
+  EXPECT_THAT(r.out, HasSubstr("the mirror image of dmp_left's trials"));
 }
 
 // The world options of `kick` are checked before anything runs: one line, exit 2, no output.

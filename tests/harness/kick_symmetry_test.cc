@@ -4,8 +4,9 @@
 //    (L and R joints swapped, roll and yaw joints and the IMU's roll negated) commands the
 //    mirror image of the left kick's commands, cycle by cycle, exactly. The published NAO's
 //    ankle-pitch limits differ by 0.18 deg between the legs and the kick leg reaches them
-//    during the wind-up, so this test runs on a copy of the model with the right leg's limits
-//    set to the left's.
+//    during the wind-up, so this test runs on the mirror-symmetric copy of the model.
+// 3. On the mirror-symmetric robot, a right kick with a left kick's seed and mirrored
+//    perturbations (TrialSpec::mirrored) is that left kick's mirror image.
 // 2. On the simulated robot (no perturbations, no sensor noise, the default model) the two
 //    kicks touch the ball at the same moment at the same foot speed, and the kick leg is
 //    still bent when the swing starts. Before the fix the right kick grazed the ball during
@@ -13,17 +14,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "harness/trial.h"
 #include "kickstack/kick_engine.h"
 #include "robot_model/leg_ik.h"
+#include "robot_model/mirror.h"
 #include "tests/robot_model/test_util.h"
 
 namespace kickbench::harness {
@@ -46,26 +43,11 @@ Eigen::VectorXd MirrorJoints(const RobotModel& model, const Eigen::VectorXd& q) 
   return out;
 }
 
-// The default model with the right ankle pitch limits of the left leg (mirror-symmetric
-// kinematics and limits).
+// The default model made mirror-symmetric (robot_model/mirror.h: the published right ankle
+// pitch limits differ from the left's by 0.18 deg, the torso's products of inertia and the
+// IMU's 6 mm lateral offset break the symmetry too).
 const RobotModel& SymmetricModel() {
-  static const RobotModel model = [] {
-    const std::string dir = robot_model::DefaultDataDir();
-    std::ifstream in(dir + "/nao_v5.urdf");
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string urdf = text.str();
-    const std::string right = "lower=\"-1.1863\" upper=\"0.932006\"";
-    const size_t at = urdf.find(right);
-    EXPECT_NE(at, std::string::npos) << "the right ankle pitch limits moved";
-    if (at != std::string::npos) urdf.replace(at, right.size(), "lower=\"-1.18944\" upper=\"0.922581\"");
-    const std::filesystem::path path =
-        std::filesystem::temp_directory_path() / ("kick_symmetry_" + std::to_string(::getpid()) + ".urdf");
-    std::ofstream(path) << urdf;
-    RobotModel m = robot_model::LoadRobotModel(path.string(), robot_model::DefaultSidecarPath());
-    std::filesystem::remove(path);
-    return m;
-  }();
+  static const RobotModel model = robot_model::MirrorSymmetricModel(robot_model::testing::DefaultModel());
   return model;
 }
 
@@ -169,6 +151,60 @@ TEST(KickSymmetry, LeftAndRightDmpKicksHitTheBallAlikeOnTheSimulatedRobot) {
   EXPECT_NEAR(left.outcome.contact_time, right.outcome.contact_time, 0.02);
   EXPECT_NEAR(left.outcome.contact_link_speed, right.outcome.contact_link_speed, 0.15);
   EXPECT_GT(std::min(left.outcome.contact_link_speed, right.outcome.contact_link_speed), 1.0);
+}
+
+TEST(KickSymmetry, MirroredPerturbationsGiveTheMirroredKickOnTheSymmetricRobot) {
+  const RobotModel& model = SymmetricModel();
+  const auto res = Resources(model);
+  const std::vector<robot_model::JointMirror> map = robot_model::JointMirrorMap(model);
+  for (const kickstack::KickType type : {kickstack::KickType::kKeyframe, kickstack::KickType::kDmp}) {
+    TrialOutcome out[2];
+    std::vector<Eigen::VectorXd> readings[2], commands[2];  // the right kick's mirrored back
+    for (const Side leg : {Side::kLeft, Side::kRight}) {
+      const int k = leg == Side::kRight;
+      TrialSpec s;
+      s.condition = "mirror";
+      s.seed = TrialSeed(1000, "keyframe_left", 3);  // every default perturbation and noise on
+      s.p_WBall = res->NominalBall(leg);
+      s.mirrored = k;
+      out[k] = RunTrial(
+          model, s,
+          [&](const RobotModel&, const TrialSpec&, const TrialContext& c) {
+            kickstack::KickRequest r;
+            r.type = type;
+            r.kick_leg = leg;
+            r.p_WBall = c.p_WBall_perceived;
+            return std::make_unique<kickstack::KickEngine>(res, r);
+          },
+          [&](const SimWorld&, const kickstack::Controller&, const SensorReading& r, const Eigen::VectorXd& command) {
+            readings[k].push_back(k ? robot_model::MirrorConfiguration(map, r.joint_angles) : r.joint_angles);
+            commands[k].push_back(k ? robot_model::MirrorConfiguration(map, command) : command);
+          });
+    }
+    std::printf("%s: left %.6f m (%.6f, %.6f), mirrored right %.6f m (%.6f, %.6f)\n", kickstack::KickTypeName(type),
+                out[0].distance, out[0].p_WBallRest.x(), out[0].p_WBallRest.y(), out[1].distance,
+                out[1].p_WBallRest.x(), out[1].p_WBallRest.y());
+    ASSERT_EQ(out[0].status, "ok");
+    ASSERT_EQ(out[1].status, "ok");
+    // The random inputs are exact mirror images: ball, and over the first 1.5 s (settling and
+    // weight shift) the encoder readings, noise included, and the commands (within 1e-4 rad,
+    // a 15th of an encoder step: the balance feeds back what the simulation breaks, below).
+    EXPECT_EQ(out[0].p_WBallStart.x(), out[1].p_WBallStart.x());
+    EXPECT_EQ(out[0].p_WBallStart.y(), -out[1].p_WBallStart.y());
+    for (size_t c = 0; c < 150; ++c) {
+      ASSERT_EQ((readings[0][c] - readings[1][c]).cwiseAbs().maxCoeff(), 0.0) << "cycle " << c;
+      ASSERT_LT((commands[0][c] - commands[1][c]).cwiseAbs().maxCoeff(), 1e-4) << "cycle " << c;
+    }
+    // What the simulation breaks (Bullet's solver sweeps the floor contacts in a fixed order:
+    // 3e-7 rad by 0.5 s) grows when both feet carry weight: for this DMP kick one encoder
+    // reading flips by a step at 1.7 s and the support HipYawPitch joints part by 2 mrad in
+    // the next 40 ms (docs/kick_engine.md, "Left/right symmetry"). The key-frame kick of this
+    // seed stays within 4e-6 m.
+    if (type == kickstack::KickType::kKeyframe) {
+      EXPECT_NEAR(out[0].distance, out[1].distance, 1e-3);
+      EXPECT_NEAR(out[0].p_WBallRest.y(), -out[1].p_WBallRest.y(), 1e-3);
+    }
+  }
 }
 
 }  // namespace
