@@ -34,12 +34,13 @@ LegParts FindLegParts(const robot_model::RobotModel& model) {
   return parts;
 }
 
-// The points of the feet's collision shapes (ShapeEdgePoints) within 5 mm of the floor, in W.
+// The points of the feet's floor shapes (ShapeEdgePoints) within 5 mm of the floor, in W.
 std::vector<Eigen::Vector2d> SupportPoints(const robot_model::RobotModel& model, const LegParts& legs,
                                            const std::vector<Eigen::Isometry3d>& X_WL) {
   std::vector<Eigen::Vector2d> points;
   for (int i : legs.foot_links) {
     for (const robot_model::CollisionShape& s : model.links()[i].collisions) {
+      if (!s.TouchesFloor()) continue;
       for (const Eigen::Vector3d& p_SEdge : robot_model::ShapeEdgePoints(s)) {
         const Eigen::Vector3d p = X_WL[i] * s.X_LS * p_SEdge;
         if (p.z() < 0.005) points.push_back(p.head<2>());

@@ -273,8 +273,12 @@ void SimWorld::BuildRobot() {
     const robot_model::Link& link = model_.links()[i];
     // Every link gets a collider: Bullet assigns a joint motor to the simulation island of its
     // links' colliders and silently skips motors between two links without one. Links
-    // without collision shapes get a tiny sphere that collides with nothing.
-    const bool touches = !link.collisions.empty();
+    // without floor shapes get a tiny sphere that collides with nothing. Bullet sees the
+    // floor shapes only (the ball's impulse, ResolveBallImpact, uses the ball shapes; with
+    // Bullet's ball contact, BallParams::impulse_impact = false, the ball meets the floor
+    // shapes).
+    const bool touches = std::any_of(link.collisions.begin(), link.collisions.end(),
+                                     [](const robot_model::CollisionShape& s) { return s.TouchesFloor(); });
     auto compound = std::make_unique<btCompoundShape>();
     if (!touches) {
       auto dot = std::make_unique<btSphereShape>(0.001);
@@ -282,6 +286,7 @@ void SimWorld::BuildRobot() {
       b.shapes.push_back(std::move(dot));
     }
     for (const robot_model::CollisionShape& s : link.collisions) {
+      if (!s.TouchesFloor()) continue;
       std::unique_ptr<btCollisionShape> shape;
       switch (s.type) {
         case robot_model::CollisionShape::Type::kBox:
@@ -377,10 +382,11 @@ void SimWorld::PlaceRobotStanding(const Eigen::VectorXd& q_in, double yaw,
                                   const Eigen::Vector2d& p_W_xy) {
   const Eigen::VectorXd q = model_.EnforceCoupling(q_in);
   const auto X_TL = robot_model::ComputeLinkPoses(model_, q);
-  // Lowest point of the robot's collision shapes (their edge points), in the torso frame.
+  // Lowest point of the robot's floor shapes (their edge points), in the torso frame.
   double lowest = 0.0;
   for (int i = 0; i < model_.num_links(); ++i) {
     for (const robot_model::CollisionShape& s : model_.links()[i].collisions) {
+      if (!s.TouchesFloor()) continue;
       for (const Eigen::Vector3d& p_SEdge : robot_model::ShapeEdgePoints(s)) {
         lowest = std::min(lowest, (X_TL[i] * s.X_LS * p_SEdge).z());
       }
@@ -539,6 +545,7 @@ bool SimWorld::ResolveBallImpact(int* bullet_link, Eigen::Vector3d* p_W) {
   int best_link = -1;
   for (int i = 0; i < model_.num_links(); ++i) {
     for (const robot_model::CollisionShape& shape : model_.links()[i].collisions) {
+      if (!shape.TouchesBall()) continue;
       const SphereContact c = SphereShapeContact(shape, X[i] * shape.X_LS, ball.p_WBall, bp.radius);
       if (c.touching && c.depth > best.depth) best = c, best_link = i;
     }

@@ -47,12 +47,14 @@ double LegReach(const robot_model::LegGeometry& leg, double knee_rad) {
 }
 
 Eigen::Vector3d WithinReach(const robot_model::LegGeometry& leg, const Eigen::Vector3d& p_SHip,
-                            const Eigen::Vector3d& p_SSole, double reach) {
+                            const Eigen::Vector3d& p_SSole, double soft_reach, double max_reach) {
   const Eigen::Vector3d up(0, 0, leg.foot_height);
   const Eigen::Vector3d d = p_SSole + up - p_SHip;
   const double n = d.norm();
-  if (n <= reach) return p_SSole;
-  return p_SHip + (reach / n) * d - up;
+  if (n <= soft_reach) return p_SSole;
+  const double band = max_reach - soft_reach;
+  const double reached = max_reach - band * std::exp(-(n - soft_reach) / band);
+  return p_SHip + (reached / n) * d - up;
 }
 
 Eigen::VectorXd PacedStep(const robot_model::RobotModel& model, const Eigen::VectorXd& previous,
@@ -116,9 +118,10 @@ Eigen::Vector2d KickEngineResources::NominalBall(Side leg) const {
   const auto X = robot_model::ComputeLinkPoses(*model, model->Pose("stand"));
   const Eigen::Vector3d p_TKick = robot_model::FramePose(*model, X, balancer->leg(leg).sole_frame).translation();
   Eigen::Vector3d end = kick_dmp->demo_goal_position();
-  if (leg == Side::kRight) end.y() = -end.y();
+  const double side = leg == Side::kRight ? -1.0 : 1.0;
+  end.y() *= side;
   return Eigen::Vector2d(p_TKick.x() + end.x() + params.foot_length_m + params.ball_radius_m,
-                         p_TKick.y() + end.y());
+                         p_TKick.y() + end.y() + side * params.toe_centre_y_m);
 }
 
 KickEngine::KickEngine(std::shared_ptr<const KickEngineResources> resources, const KickRequest& request)
@@ -136,7 +139,8 @@ KickEngine::KickEngine(std::shared_ptr<const KickEngineResources> resources, con
   // support leg and left alone.
   const robot_model::LegGeometry& kick = res_->balancer->leg(request.kick_leg);
   paced_joints_.assign(kick.joint_index.begin() + 1, kick.joint_index.end());
-  kick_reach_ = LegReach(kick, res_->params.kick_min_knee_rad);
+  kick_reach_ = LegReach(kick, res_->params.kick_soft_knee_rad);
+  kick_max_reach_ = LegReach(kick, 0.0);
 }
 
 std::string KickEngine::Phase() const {
@@ -179,7 +183,7 @@ void KickEngine::Start(const ControllerInput& input) {
                                 X_TS.translation().z() + p.ball_radius_m);
   const Eigen::Vector3d p_SBall = X_ST * p_TBall;
   // Kick target (reference "Kick target and request"), as a DMP goal in K0.
-  goal_ = Eigen::Vector3d(p_SBall.x() - p.foot_length_m - p.ball_radius_m, p_SBall.y(),
+  goal_ = Eigen::Vector3d(p_SBall.x() - p.foot_length_m - p.ball_radius_m, p_SBall.y() - mirror_ * p.toe_centre_y_m,
                           p.ball_radius_m) -
           p_SKickZero_;
   goal_velocity_ = res_->kick_dmp->demo_goal_velocity();
@@ -380,11 +384,10 @@ Eigen::VectorXd KickEngine::Step(const ControllerInput& input) {
   }
 
   // --- the swinging kick sole within the kick leg's reach (from last cycle's torso pose) ---
-  if (p.kick_min_knee_rad > 0 && (state_ == State::kKick || state_ == State::kBackSwing)) {
+  if (p.kick_soft_knee_rad > 0 && (state_ == State::kKick || state_ == State::kBackSwing)) {
     const robot_model::LegGeometry& kick = res_->balancer->leg(request_.kick_leg);
     const Eigen::Vector3d p_SSole = p_SKickZero_ + foot_K0_;
-    foot_K0_ = WithinReach(kick, X_ST_ * kick.p_THip, p_SSole, kick_reach_) -
-               p_SKickZero_;
+    foot_K0_ = WithinReach(kick, X_ST_ * kick.p_THip, p_SSole, kick_reach_, kick_max_reach_) - p_SKickZero_;
   }
 
   // --- whole body ---

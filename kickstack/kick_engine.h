@@ -17,7 +17,7 @@
 //                 kick speed; then the foot keeps moving at the kick speed for 3 cycles.
 //                 Key-frame kick: the Bezier phases of the file, goal shifted to the ball.
 //                 In kick and back_swing the kick-sole command is kept within the kick leg's
-//                 reach (ankle at most LegReach(kick_min_knee_rad) from the hip).
+//                 reach (WithinReach: soft beyond LegReach(kick_soft_knee_rad) from the hip).
 //                 DMP kick, kick to lower: the kick leg's joint command is servo-paced, no
 //                 joint asked for more than swing_speed_fraction x its servo's speed.
 //   back_swing    a DMP without forcing term brings the foot back above its start position,
@@ -99,14 +99,26 @@ struct KickEngineParams {
   // down into the floor by the goal's z offset (ball radius 32.5 mm against the demonstrated
   // 37 mm: -2.7 mm), which stretches the kick knee fully before the lift (docs/kick_engine.md).
   bool dmp_imitates_weight_shift = false;
-  // The kick-sole command is kept within the kick leg's reach: its ankle point at most
-  // LegReach(kick_min_knee_rad) from the kick hip (last cycle's torso pose). Beyond the reach
-  // the leg IK answers with the straight leg (knee 0); the 80 mm forward ball put the kick's
-  // end (goal plus the 3 cycles at the kick speed) ~40 mm beyond it, the knee command jumped
-  // to 0 within a cycle and stayed there into the back-swing (docs/kick_engine.md,
-  // "Reach"). <= 0: no limit.
-  double kick_min_knee_rad = 0.35;
-  double foot_length_m = 0.085;         // ankle to the toe's kicking point (reference)
+  // The kick-sole command is kept within the kick leg's reach (WithinReach): up to
+  // LegReach(kick_soft_knee_rad) from the kick hip (last cycle's torso pose) it is kept; beyond
+  // that its ankle distance saturates smoothly towards the straight leg (knee 0, l1 + l2), so
+  // that the knee can stretch as far as the real robot's (its limit, -5.3 deg, lies beyond
+  // straight, where the reach shrinks again) while the knee command stays continuous at the
+  // singular straight leg. A hard limit at 20 deg kept the leg from stretching (the paper's
+  // robot had to, for the 65 mm-left ball, Sect. 5); no limit let the leg IK answer an
+  // unreachable target with the straight leg at once (the 80 mm forward ball: the knee
+  // command fell from 0.95 to 0 rad within a cycle, docs/kick_engine.md "Reach"). <= 0: no
+  // limit.
+  double kick_soft_knee_rad = 0.35;
+  // The kick target's foot point (reference "Kick target and request"): x = ball.x -
+  // foot_length - ball radius. B-Human's constant, not the foot's front: the toe nose lies
+  // 102 mm ahead of the ankle and a flat foot first touches a resting ball with its centre
+  // 128.8 mm ahead (docs/robot_model.md, "Foot"), so the goal lies 11 mm past first contact.
+  double foot_length_m = 0.085;
+  // The toe disc's centre line on the left foot, m left of the ankle (mirrored for the right;
+  // the URDF's toe cylinder, tests/kickstack/kick_reach_test.cc): the target's y puts it, not
+  // the ankle, through the ball's centre, so that the rounded toe meets the ball head-on.
+  double toe_centre_y_m = 0.0025;
   double ball_radius_m = 0.0325;
   // Sole-flat ankle correction on one leg (kick, back_swing, lower, return; issue 7). The
   // support sole's tilt against the floor is estimated as the IMU's torso tilt minus the
@@ -134,10 +146,15 @@ struct KickEngineParams {
 // Hip-ankle distance of a leg with the knee bent by `knee_rad` (law of cosines), m.
 double LegReach(const robot_model::LegGeometry& leg, double knee_rad);
 
-// The sole position nearest to p_SSole (sole parallel to S) whose ankle point lies at most
-// `reach` from the hip p_SHip: the ankle is pulled towards the hip along their line.
+// The sole target p_SSole (sole parallel to S) moved along the hip-ankle line so that its
+// ankle point's distance n from the hip p_SHip becomes
+//   n' = n                                  for n <= r0 = soft_reach,
+//   n' = r1 - (r1 - r0) exp(-(n - r0) / (r1 - r0))   beyond (r1 = max_reach),
+// continuous with its slope at r0 and below r1 for every n. Near the straight leg
+// (r1 = l1 + l2) the knee angle k of the leg IK follows dk/dn' -> infinity, but dk/dn =
+// -k / (2 (r1 - r0)) to first order: the knee straightens at a bounded rate, never reaching 0.
 Eigen::Vector3d WithinReach(const robot_model::LegGeometry& leg, const Eigen::Vector3d& p_SHip,
-                            const Eigen::Vector3d& p_SSole, double reach);
+                            const Eigen::Vector3d& p_SSole, double soft_reach, double max_reach);
 
 // The servo-paced step (swing_speed_fraction): the change from `previous` to `target` of the
 // joints `joints` scaled down as a whole, so that none moves more than `fraction` x its
@@ -234,7 +251,8 @@ class KickEngine : public Controller {
   Eigen::Isometry3d X_ST_ = Eigen::Isometry3d::Identity();
   Eigen::VectorXd q_upper_, command_;
   std::vector<int> paced_joints_;  // kick leg, HipRoll to AnkleRoll (swing pacing)
-  double kick_reach_ = 0.0;        // LegReach(kick_min_knee_rad) of the kick leg
+  double kick_reach_ = 0.0;        // LegReach(kick_soft_knee_rad) of the kick leg
+  double kick_max_reach_ = 0.0;    // LegReach(0), the straight kick leg
   KickEngineTrace trace_;
 };
 

@@ -106,7 +106,7 @@ std::vector<std::string> MirrorAsymmetries(const RobotModel& model, double toler
     for (size_t s = 0; !shapes_differ && s < link.collisions.size(); ++s) {
       const CollisionShape& a = link.collisions[s];
       const CollisionShape& b = other.collisions[s];
-      shapes_differ = a.type != b.type || (b.X_LS.matrix() - Mirror(a.X_LS).matrix()).cwiseAbs().maxCoeff() > tolerance ||
+      shapes_differ = a.type != b.type || a.touches != b.touches || (b.X_LS.matrix() - Mirror(a.X_LS).matrix()).cwiseAbs().maxCoeff() > tolerance ||
                       (a.box_size - b.box_size).cwiseAbs().maxCoeff() > tolerance ||
                       std::abs(a.radius - b.radius) > tolerance || std::abs(a.length - b.length) > tolerance;
     }

@@ -258,6 +258,11 @@ RobotModel LoadRobotModel(const std::string& urdf_path, const std::string& sidec
       if (!c || !c->geometry) continue;
       CollisionShape s;
       s.X_LS = ToIsometry(c->origin);
+      const auto ends_with = [&](const std::string& suffix) {
+        return c->name.size() >= suffix.size() && c->name.compare(c->name.size() - suffix.size(), suffix.size(), suffix) == 0;
+      };
+      if (ends_with("_floor")) s.touches = CollisionShape::Touches::kFloor;
+      if (ends_with("_ball")) s.touches = CollisionShape::Touches::kBall;
       switch (c->geometry->type) {
         case urdf::Geometry::BOX: {
           const auto* box = static_cast<const urdf::Box*>(c->geometry.get());

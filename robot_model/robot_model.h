@@ -24,9 +24,16 @@
 namespace kickbench::robot_model {
 
 // A primitive collision shape in its link's frame. Cylinders run along the shape's own z axis.
+// What it touches comes from the URDF collision's name: a name ending in "_floor" touches only
+// the floor, one ending in "_ball" only the ball, any other both (docs/robot_model.md, "Foot":
+// the sole box carries the robot, the rounded toe meets the ball).
 struct CollisionShape {
   enum class Type { kBox, kSphere, kCylinder };
+  enum class Touches { kFloorAndBall, kFloor, kBall };
   Type type = Type::kBox;
+  Touches touches = Touches::kFloorAndBall;
+  bool TouchesFloor() const { return touches != Touches::kBall; }
+  bool TouchesBall() const { return touches != Touches::kFloor; }
   Eigen::Isometry3d X_LS = Eigen::Isometry3d::Identity();  // shape pose in the link frame
   Eigen::Vector3d box_size = Eigen::Vector3d::Zero();       // full edge lengths (m), boxes
   double radius = 0.0;                                      // m, spheres and cylinders

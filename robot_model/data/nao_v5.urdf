@@ -187,9 +187,21 @@
       <mass value="0.17184"/>
       <inertia ixx="8.72911e-05" iyy="0.000353024" izz="0.000412846" ixy="8.71925e-06" ixz="-2.10563e-06" iyz="3.73459e-07"/>
     </inertial>
-    <collision>
-      <origin xyz="0.03 0.005625 -0.03519" rpy="0 0 0"/>
-      <geometry><box size="0.16 0.08879 0.02"/></geometry>
+    <collision name="sole_floor">
+      <origin xyz="0.02329 0.005625 -0.03519" rpy="0 0 0"/>
+      <geometry><box size="0.14802 0.08879 0.02"/></geometry>
+    </collision>
+    <collision name="sole_rear_ball">
+      <origin xyz="0.00384 0.005625 -0.03519" rpy="0 0 0"/>
+      <geometry><box size="0.10912 0.08879 0.02"/></geometry>
+    </collision>
+    <collision name="toe_nose_ball">
+      <origin xyz="0.0584 0.0025 -0.03819" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04365" length="0.014"/></geometry>
+    </collision>
+    <collision name="toe_cap_ball">
+      <origin xyz="0.0584 0.0025 -0.02819" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.006"/></geometry>
     </collision>
   </link>
   <link name="LSole">
@@ -243,9 +255,21 @@
       <mass value="0.17184"/>
       <inertia ixx="8.72911e-05" iyy="0.000353024" izz="0.000412846" ixy="-8.71925e-06" ixz="-2.10563e-06" iyz="-3.73459e-07"/>
     </inertial>
-    <collision>
-      <origin xyz="0.03 -0.005625 -0.03519" rpy="0 0 0"/>
-      <geometry><box size="0.16 0.08879 0.02"/></geometry>
+    <collision name="sole_floor">
+      <origin xyz="0.02329 -0.005625 -0.03519" rpy="0 0 0"/>
+      <geometry><box size="0.14802 0.08879 0.02"/></geometry>
+    </collision>
+    <collision name="sole_rear_ball">
+      <origin xyz="0.00384 -0.005625 -0.03519" rpy="0 0 0"/>
+      <geometry><box size="0.10912 0.08879 0.02"/></geometry>
+    </collision>
+    <collision name="toe_nose_ball">
+      <origin xyz="0.0584 -0.0025 -0.03819" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04365" length="0.014"/></geometry>
+    </collision>
+    <collision name="toe_cap_ball">
+      <origin xyz="0.0584 -0.0025 -0.02819" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.006"/></geometry>
     </collision>
   </link>
   <link name="RSole">

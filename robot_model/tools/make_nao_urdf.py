@@ -12,6 +12,12 @@ project never needs Python at build or run time:
 import math
 
 FOOT_HEIGHT = 0.04519  # ankle axis -> sole (Aldebaran docs, B-Human); ros-naoqi has 0.04511
+# The left foot's toe (ankle frame, m; the right foot mirrors y): the centre of the circle
+# fitted to B-Human's soleShape points ahead of x = 55 mm, the front of the toe nose 2-14 mm
+# above the sole and of the toe cap 14-20 mm above it (docs/research/nao_v5_foot.md).
+FOOT_TOE_CENTRE = (0.0584, 0.0025)
+FOOT_NOSE_FRONT = 0.10205
+FOOT_CAP_FRONT = 0.0984
 S = math.sqrt(0.5)
 
 # Actuator types: (torque limit N m, velocity limit rad/s) at the joint: the motor's stall
@@ -86,15 +92,17 @@ def inertial_xml(m, c, i):
 
 def collision_xml(shapes):
     out = ""
-    for kind, xyz, rpy, dims in shapes:
+    for shape in shapes:
+        kind, xyz, rpy, dims = shape[:4]
+        name = ' name="%s"' % shape[4] if len(shape) > 4 else ""
         if kind == "box":
             geom = '<box size="%s"/>' % fmt(dims)
         elif kind == "sphere":
             geom = '<sphere radius="%.9g"/>' % dims[0]
         else:
             geom = '<cylinder radius="%.9g" length="%.9g"/>' % (dims[0], dims[1])
-        out += ('    <collision>\n      <origin xyz="%s" rpy="%s"/>\n      <geometry>%s</geometry>\n'
-                '    </collision>\n') % (fmt(xyz), fmt(rpy), geom)
+        out += ('    <collision%s>\n      <origin xyz="%s" rpy="%s"/>\n      <geometry>%s</geometry>\n'
+                '    </collision>\n') % (name, fmt(xyz), fmt(rpy), geom)
     return out
 
 
@@ -175,10 +183,23 @@ for side, sy in (("L", 1), ("R", -1)):
     link(s + "AnklePitchLink", mirror_inertial("AnklePitch", s))
     joint(s + "AnkleRoll", s + "AnklePitchLink", s + "Foot", (0, 0, 0), (1, 0, 0),
           lo(-0.397761, -0.768992), lo(0.768992, 0.397761), "leg_201")
-    # Sole box: 160 x 89 mm, front edge 110 mm and back edge 50 mm from the ankle axis, inner
-    # edge 38.77 mm and outer edge 50.02 mm; 20 mm thick with its bottom at the sole.
+    # The foot (docs/research/nao_v5_foot.md, docs/robot_model.md "Foot"). The ball meets
+    # B-Human's 2025 soleShape outline: a box behind a vertical toe disc fitted to the
+    # outline's 9 points ahead of x = 55 mm (centre (58.4, 2.5) mm, r 42.8 mm, every point within
+    # 2.0 mm); the toe nose, which reaches 102 mm from 2 to 14 mm above the sole (V6 mesh), is
+    # the disc's lower part with its front at 102.05 mm, the toe cap above it to 20 mm has its
+    # front at 98.4 mm (the mesh: 98.1-98.7 mm). The floor meets one sole box from the back
+    # edge to 97.3 mm (full width; its front corners lie outside the rounded toe): Bullet's
+    # friction on a sole of several shapes let the support foot spin about the vertical
+    # (torso yaw 7-13 deg at the ball contact against 1-2 deg with one box).
+    c = FOOT_TOE_CENTRE
     link(s + "Foot", mirror_inertial("Foot", s),
-         [("box", (0.030, sy * (0.05002 - 0.03877) / 2, -FOOT_HEIGHT + 0.010), (0, 0, 0), (0.160, 0.08879, 0.020))])
+         [("box", (0.0973 - (0.0973 + 0.05072) / 2, sy * (0.05002 - 0.03877) / 2, -FOOT_HEIGHT + 0.010), (0, 0, 0),
+           (0.0973 + 0.05072, 0.08879, 0.020), "sole_floor"),
+          ("box", ((c[0] - 0.05072) / 2, sy * (0.05002 - 0.03877) / 2, -FOOT_HEIGHT + 0.010), (0, 0, 0),
+           (c[0] + 0.05072, 0.08879, 0.020), "sole_rear_ball"),
+          ("cylinder", (c[0], sy * c[1], -FOOT_HEIGHT + 0.007), (0, 0, 0), (FOOT_NOSE_FRONT - c[0], 0.014), "toe_nose_ball"),
+          ("cylinder", (c[0], sy * c[1], -FOOT_HEIGHT + 0.017), (0, 0, 0), (FOOT_CAP_FRONT - c[0], 0.006), "toe_cap_ball")])
     fixed(s + "SoleFrame", s + "Foot", s + "Sole", (0, 0, -FOOT_HEIGHT))
     link(s + "Sole", None)
 

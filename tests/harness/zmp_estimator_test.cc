@@ -33,9 +33,9 @@ using robot_model::RobotModel;
 using robot_model::Side;
 using robot_model::testing::DefaultModel;
 
-// Sole box in its sole frame (docs/robot_model.md): x from -50 to +110 mm, y from -inner to
+// The floor's sole box in its sole frame (docs/robot_model.md, "Foot"): x from -50 to +97.3 mm, y from -inner to
 // +outer for the left sole (mirrored for the right).
-constexpr double kSoleBack = -0.050, kSoleFront = 0.110, kSoleInner = 0.03877,
+constexpr double kSoleBack = -0.05072, kSoleFront = 0.0973, kSoleInner = 0.03877,
                  kSoleOuter = 0.05002;
 
 struct CycleRecord {
