@@ -62,6 +62,7 @@ add_subdirectory(plotting)
 add_subdirectory(robot_model)
 add_subdirectory(kickstack)
 add_subdirectory(harness)
+add_subdirectory(engine)
 add_subdirectory(apps)
 add_subdirectory(bench)
 

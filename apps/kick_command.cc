@@ -14,8 +14,11 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/command.h"
-#include "apps/kick_condition.h"
 #include "apps/output.h"
+#include "engine/condition.h"
+#include "engine/results.h"
+#include "engine/trace.h"
+#include "engine/world_settings.h"
 #include "harness/trial.h"
 #include "robot_model/robot_model.h"
 #include "plotting/figure.h"
@@ -47,13 +50,13 @@ struct KickOptions {
 };
 
 int RunKick(const KickOptions& o) {
-  KickCondition condition;
-  condition.kick = ParseKickType("--kick", o.kick);
-  condition.leg = ParseLeg("--leg", o.leg);
+  engine::KickCondition condition;
+  condition.kick = engine::ParseKickType("--kick", o.kick);
+  condition.leg = engine::ParseLeg("--leg", o.leg);
   condition.ball_offset = ParsePair("--ball-offset-mm", o.ball_offset_mm) * 1e-3;
   condition.speed_fraction = o.speed_fraction;
   condition.name = o.name.empty() ? std::string(kickstack::KickTypeName(condition.kick)) + "_" + o.leg : o.name;
-  if (!IsValidConditionName(condition.name)) {
+  if (!engine::IsValidConditionName(condition.name)) {
     throw std::invalid_argument("option --name: expected 1-64 letters, digits, '_' or '-', got '" + condition.name + "'");
   }
   if (o.trials < 1 || o.trials > 100000) {
@@ -67,69 +70,45 @@ int RunKick(const KickOptions& o) {
     throw std::invalid_argument("option --trace-trial: expected a trial index below --trials " +
                                 std::to_string(o.trials) + ", got " + std::to_string(o.trace_trial));
   }
-  if (o.actuation == "motor_constraint") {
-    condition.world.actuation = harness::Actuation::kMotorConstraint;
-  } else if (o.actuation != "dc_motor") {
-    throw std::invalid_argument("option --actuation: expected dc_motor or motor_constraint, got '" + o.actuation + "'");
-  }
-  if (o.solver == "dantzig") {
-    condition.world.solver = harness::ContactSolver::kDantzig;
-  } else if (o.solver != "pgs") {
-    throw std::invalid_argument("option --solver: expected pgs or dantzig, got '" + o.solver + "'");
-  }
-  if (o.solver_iterations < 1 || o.solver_iterations > 10000) {
-    throw std::invalid_argument("option --solver-iterations: expected a count in [1, 10000], got " +
-                                std::to_string(o.solver_iterations));
-  }
-  condition.world.solver_iterations = o.solver_iterations;
-  const double steps_per_cycle = 10.0 / o.physics_step_ms;
-  if (!(o.physics_step_ms >= 0.01 && o.physics_step_ms <= 10.0) ||
-      std::abs(steps_per_cycle - std::round(steps_per_cycle)) > 1e-9) {
-    throw std::invalid_argument("option --physics-step-ms: expected a step in [0.01, 10] ms dividing 10 ms, got " +
-                                std::to_string(o.physics_step_ms));
-  }
-  condition.world.physics_step = o.physics_step_ms * 1e-3;
-  if (!(o.ball_contact_stiffness >= 0 && o.ball_contact_stiffness <= 1e9)) {
-    throw std::invalid_argument("option --ball-contact-stiffness-N-m: expected a stiffness in [0, 1e9] N/m, got " +
-                                std::to_string(o.ball_contact_stiffness));
-  }
-  condition.world.ball.contact_stiffness = o.ball_contact_stiffness;
-  if (o.ball_contact != "impulse" && o.ball_contact != "bullet") {
-    throw std::invalid_argument("option --ball-contact: expected impulse or bullet, got '" + o.ball_contact + "'");
-  }
-  condition.world.ball.impulse_impact = o.ball_contact == "impulse";
+  engine::WorldSettings world;
+  world.actuation = o.actuation;
+  world.solver = o.solver;
+  world.ball_contact = o.ball_contact;
+  world.ball_contact_stiffness_N_m = o.ball_contact_stiffness;
+  world.solver_iterations = o.solver_iterations;
+  world.physics_step_ms = o.physics_step_ms;
+  condition.world = engine::ResolveWorld(world, [](const std::string& key) {
+    std::string option = "option --" + key;
+    for (char& ch : option) ch = ch == '_' ? '-' : ch;
+    return option;
+  });
   CheckThreadsOption(o.threads);
   WarnIfNotRelease();
   const robot_model::RobotModel model =
       LoadRobotOption(o.robot);
   const std::string out = o.out.empty() ? "results/kick_" + condition.name : o.out;
-  const KickSetup setup(model);
+  const engine::KickSetup setup(model);
 
   const bool tty = ::isatty(2);
   const auto progress = [&](int done) {
     if (tty) std::fprintf(stderr, "\r%s: %d/%d kicks", condition.name.c_str(), done, o.trials);
   };
   const auto start = std::chrono::steady_clock::now();
-  const auto outcomes = RunCondition(model, setup, condition, o.trials, o.seed, o.threads, progress);
+  const auto outcomes = engine::RunCondition(model, setup, condition, o.trials, o.seed, engine::ThreadExecutor(o.threads), progress);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (tty) std::fprintf(stderr, "\n");
   nlohmann::json context = ContextBlock(o.threads, o.seed);
-  context["world"] = {{"actuation", o.actuation},
-                      {"solver", o.solver},
-                      {"ball_contact_stiffness_N_m", o.ball_contact_stiffness},
-                      {"ball_contact", o.ball_contact},
-                      {"solver_iterations", condition.world.solver_iterations},
-                      {"physics_step_s", condition.world.physics_step}};
-  const nlohmann::json summary = WriteConditionResults(out, condition, outcomes, context);
+  context["world"] = engine::WorldContext(condition.world);
+  const nlohmann::json summary = engine::WriteConditionResults(out, condition, outcomes, context);
   const nlohmann::json doc = {{"context", context}, {"conditions", {summary}}};
   const bool trace = o.trace || o.trace_trial >= 0;
   const int traced = std::max(0, o.trace_trial);
-  if (trace) WriteKickTrace(model, setup, condition, setup.Spec(condition, o.seed, traced), out);
+  if (trace) engine::WriteKickTrace(model, setup, condition, setup.Spec(condition, o.seed, traced), out);
   if (o.json) {
     std::cout << doc.dump(2) << "\n";
   } else {
-    PrintConditionTable({summary});
-    std::printf("%s\n", ThroughputNote(outcomes, wall_s).c_str());
+    std::printf("%s", engine::ConditionTable({summary}).c_str());
+    std::printf("%s\n", engine::ThroughputNote(outcomes, wall_s).c_str());
     std::printf("wrote %s/trials.csv and %s/summary.json%s\n", out.c_str(), out.c_str(),
                 trace ? (" and the trace of trial " + std::to_string(traced)).c_str() : "");
   }

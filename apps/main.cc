@@ -8,12 +8,13 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/command.h"
+#include "engine/files.h"
 
 int main(int argc, char** argv) {
   using namespace kickbench::apps;
   CLI::App app{"kickbench: Monte Carlo evaluation of NAO kick motions in Bullet"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(KICKBENCH_VERSION) + " (" +
+  app.set_version_flag("--version", kickbench::engine::CodeVersion() + " (" +
                                         KICKBENCH_BUILD_TYPE + ")");
   CommandRegistry registry;
   RegisterRobotCommand(app, registry);

@@ -31,6 +31,7 @@
 
 #include "apps/command.h"
 #include "apps/output.h"
+#include "engine/files.h"
 #include "stats/csv_table.h"
 #include "stats/descriptive.h"
 #include "stats/kick_statistics.h"
@@ -64,7 +65,7 @@ struct StatsOptions {
 
 json Context(const std::string& command, const std::string& file) {
   return {{"program", "kickbench stats " + command},
-          {"code_version", KICKBENCH_VERSION},
+          {"code_version", engine::CodeVersion()},
           {"build_type", KICKBENCH_BUILD_TYPE},
           {"input", file}};
 }

@@ -9,9 +9,8 @@
 
 #include <memory>
 
+#include "engine/condition.h"
 #include "harness/trial.h"
-#include "kickstack/keyframe_kick.h"
-#include "kickstack/kick_engine.h"
 #include "robot_model/robot_model.h"
 
 namespace {
@@ -23,35 +22,23 @@ const kb::robot_model::RobotModel& Model() {
   return model;
 }
 
-const std::shared_ptr<const kb::kickstack::KickEngineResources>& Resources() {
-  static const auto resources = kb::kickstack::KickEngineResources::Create(
-      Model(), kb::kickstack::LoadKeyframeKick(kb::kickstack::DefaultKeyframeKickPath()));
-  return resources;
+// The suite's `dmp_left` condition (engine/condition.h), seed 1.
+const kb::engine::KickSetup& Setup() {
+  static const kb::engine::KickSetup setup(Model());
+  return setup;
 }
 
-kb::harness::ControllerFactory DmpKickFactory() {
-  return [](const kb::robot_model::RobotModel&, const kb::harness::TrialSpec&,
-            const kb::harness::TrialContext& context) {
-    kb::kickstack::KickRequest r;
-    r.type = kb::kickstack::KickType::kDmp;
-    r.kick_leg = kb::robot_model::Side::kLeft;
-    r.p_WBall = context.p_WBall_perceived;
-    return std::make_unique<kb::kickstack::KickEngine>(Resources(), r);
-  };
+kb::engine::KickCondition DmpLeft() {
+  kb::engine::KickCondition c;
+  c.name = "dmp_left";
+  c.kick = kb::kickstack::KickType::kDmp;
+  c.leg = kb::robot_model::Side::kLeft;
+  return c;
 }
 
-std::vector<kb::harness::TrialSpec> Specs(int n) {
-  std::vector<kb::harness::TrialSpec> specs;
-  for (int i = 0; i < n; ++i) {
-    kb::harness::TrialSpec s;
-    s.condition = "dmp_left";
-    s.index = i;
-    s.seed = kb::harness::TrialSeed(1, s.condition, i);
-    s.p_WBall = Resources()->NominalBall(kb::robot_model::Side::kLeft);
-    specs.push_back(s);
-  }
-  return specs;
-}
+kb::harness::ControllerFactory DmpKickFactory() { return Setup().Factory(DmpLeft()); }
+
+std::vector<kb::harness::TrialSpec> Specs(int n) { return Setup().Specs(DmpLeft(), 1, n); }
 
 void BM_KickTrial(benchmark::State& state) {
   const auto specs = Specs(8);

@@ -141,6 +141,8 @@ struct KickEngineParams {
   // (docs/kick_engine.md, "Servo-paced swing"). The key-frame kick is not paced (its
   // distance fell from 2.9 to 1.8 m). <= 0: off.
   double swing_speed_fraction = 1.5;
+
+  bool operator==(const KickEngineParams&) const = default;
 };
 
 // Hip-ankle distance of a leg with the knee bent by `knee_rad` (law of cosines), m.

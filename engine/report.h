@@ -9,9 +9,9 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "apps/suite.h"
+#include "engine/suite.h"
 
-namespace kickbench::apps {
+namespace kickbench::engine {
 
 // The per-kick values a comparison needs, of one condition.
 struct ConditionSamples {
@@ -29,4 +29,4 @@ nlohmann::json RunComparison(const SuiteComparison& cmp, const ConditionSamples&
 std::string SuiteTableMarkdown(const Suite& suite, const std::vector<nlohmann::json>& summaries,
                                const std::vector<nlohmann::json>& comparisons);
 
-}  // namespace kickbench::apps
+}  // namespace kickbench::engine

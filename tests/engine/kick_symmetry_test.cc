@@ -5,18 +5,20 @@
 //    mirror image of the left kick's commands, cycle by cycle, exactly. The published NAO's
 //    ankle-pitch limits differ by 0.18 deg between the legs and the kick leg reaches them
 //    during the wind-up, so this test runs on the mirror-symmetric copy of the model.
-// 3. On the mirror-symmetric robot, a right kick with a left kick's seed and mirrored
-//    perturbations (TrialSpec::mirrored) is that left kick's mirror image.
 // 2. On the simulated robot (no perturbations, no sensor noise, the default model) the two
 //    kicks touch the ball at the same moment at the same foot speed, and the kick leg is
 //    still bent when the swing starts. Before the fix the right kick grazed the ball during
 //    the lift (first contact at 2.66 s at 0.25 m/s, the left one at 2.95 s at 1.46 m/s).
+// 3. On the mirror-symmetric robot, a right kick with a left kick's seed and mirrored
+//    perturbations (TrialSpec::mirrored, the suite key mirror_of) is that left kick's mirror
+//    image.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "engine/condition.h"
 #include "harness/trial.h"
 #include "kickstack/kick_engine.h"
 #include "robot_model/leg_ik.h"
@@ -29,18 +31,9 @@ namespace {
 using robot_model::RobotModel;
 using robot_model::Side;
 
-// The mirror image (about the torso's x-z plane) of a configuration: L and R joints swap;
-// roll and yaw joints change sign (HipYawPitch does not: the right axis mirrors the left).
+// The mirror image (about the torso's x-z plane) of a configuration (robot_model/mirror.h).
 Eigen::VectorXd MirrorJoints(const RobotModel& model, const Eigen::VectorXd& q) {
-  Eigen::VectorXd out(q.size());
-  for (int j = 0; j < model.num_joints(); ++j) {
-    std::string name = model.joints()[j].name;
-    if (name[0] == 'L' || name[0] == 'R') name[0] = name[0] == 'L' ? 'R' : 'L';
-    const bool flips = name.find("Roll") != std::string::npos ||
-                       (name.size() >= 3 && name.compare(name.size() - 3, 3, "Yaw") == 0);
-    out[model.JointIndex(name)] = flips ? -q[j] : q[j];
-  }
-  return out;
+  return robot_model::MirrorConfiguration(robot_model::JointMirrorMap(model), q);
 }
 
 // The default model made mirror-symmetric (robot_model/mirror.h: the published right ankle
@@ -51,38 +44,33 @@ const RobotModel& SymmetricModel() {
   return model;
 }
 
-std::shared_ptr<const kickstack::KickEngineResources> Resources(const RobotModel& model) {
-  return kickstack::KickEngineResources::Create(
-      model, kickstack::LoadKeyframeKick(kickstack::DefaultKeyframeKickPath()));
+// A kick condition of the engine library (engine/condition.h); `mirror_of` as in a suite.
+engine::KickCondition Kick(kickstack::KickType type, Side leg, const std::string& name,
+                           const std::string& mirror_of = "") {
+  engine::KickCondition c;
+  c.name = name;
+  c.kick = type;
+  c.leg = leg;
+  c.mirror_of = mirror_of;
+  return c;
 }
 
-TrialSpec NominalSpec(const kickstack::KickEngineResources& res, Side leg) {
-  TrialSpec s;
-  s.condition = "symmetry";
-  s.seed = 11;
-  s.p_WBall = res.NominalBall(leg);
-  s.perturbations = Perturbations::None();
-  return s;
-}
-
-ControllerFactory DmpKick(std::shared_ptr<const kickstack::KickEngineResources> res, Side leg) {
-  return [res, leg](const RobotModel&, const TrialSpec&, const TrialContext& context) {
-    kickstack::KickRequest r;
-    r.type = kickstack::KickType::kDmp;
-    r.kick_leg = leg;
-    r.p_WBall = context.p_WBall_perceived;
-    return std::make_unique<kickstack::KickEngine>(res, r);
-  };
+// The nominal trial: no perturbations, no sensor noise.
+engine::KickCondition NominalDmpKick(Side leg) {
+  engine::KickCondition c = Kick(kickstack::KickType::kDmp, leg, "symmetry");
+  c.perturbations = Perturbations::None();
+  return c;
 }
 
 TEST(KickSymmetry, RightEngineOnMirroredReadingsCommandsTheMirroredLeftKick) {
   const RobotModel& model = SymmetricModel();
-  const auto res = Resources(model);
+  const engine::KickSetup setup(model);
+  const auto res = setup.Resources(NominalDmpKick(Side::kLeft));
   std::vector<kickstack::ControllerInput> inputs;
   std::vector<Eigen::VectorXd> commands;
   std::vector<std::string> phases;
-  const TrialSpec spec = NominalSpec(*res, Side::kLeft);
-  RunTrial(model, spec, DmpKick(res, Side::kLeft),
+  const TrialSpec spec = setup.Spec(NominalDmpKick(Side::kLeft), 11, 0);
+  RunTrial(model, spec, setup.Factory(NominalDmpKick(Side::kLeft)),
            [&](const SimWorld&, const kickstack::Controller& c, const SensorReading& r,
                const Eigen::VectorXd& command) {
              inputs.push_back(ToControllerInput(r));
@@ -115,7 +103,7 @@ TEST(KickSymmetry, RightEngineOnMirroredReadingsCommandsTheMirroredLeftKick) {
 
 TEST(KickSymmetry, LeftAndRightDmpKicksHitTheBallAlikeOnTheSimulatedRobot) {
   const RobotModel& model = robot_model::testing::DefaultModel();
-  const auto res = Resources(model);
+  const engine::KickSetup setup(model);
   struct Run {
     TrialOutcome outcome;
     double kick_knee_at_swing = 1e9;  // smallest commanded kick knee before the lift, rad
@@ -123,16 +111,12 @@ TEST(KickSymmetry, LeftAndRightDmpKicksHitTheBallAlikeOnTheSimulatedRobot) {
   auto run = [&](Side leg) {
     Run r;
     const int knee = robot_model::GetLegGeometry(model, leg).joint_index[3];
-    const double lift_s = 0.6;  // the demonstration's foot rises from 0.6 s of the kick on
-    double kick_start = -1;
-    r.outcome = RunTrial(model, NominalSpec(*res, leg), DmpKick(res, leg),
-                         [&](const SimWorld&, const kickstack::Controller& c, const SensorReading& s,
+    // Before the lift: the DMP starts with it (the kick phase), so the weight shift.
+    r.outcome = RunTrial(model, setup.Spec(NominalDmpKick(leg), 11, 0), setup.Factory(NominalDmpKick(leg)),
+                         [&](const SimWorld&, const kickstack::Controller& c, const SensorReading&,
                              const Eigen::VectorXd& command) {
-                           if (c.Phase() != "kick") return;
-                           if (kick_start < 0) kick_start = s.time;
-                           if (s.time - kick_start < lift_s) {
-                             r.kick_knee_at_swing = std::min(r.kick_knee_at_swing, command[knee]);
-                           }
+                           if (c.Phase() != "weight_shift") return;
+                           r.kick_knee_at_swing = std::min(r.kick_knee_at_swing, command[knee]);
                          });
     return r;
   };
@@ -155,27 +139,18 @@ TEST(KickSymmetry, LeftAndRightDmpKicksHitTheBallAlikeOnTheSimulatedRobot) {
 
 TEST(KickSymmetry, MirroredPerturbationsGiveTheMirroredKickOnTheSymmetricRobot) {
   const RobotModel& model = SymmetricModel();
-  const auto res = Resources(model);
+  const engine::KickSetup setup(model);
   const std::vector<robot_model::JointMirror> map = robot_model::JointMirrorMap(model);
   for (const kickstack::KickType type : {kickstack::KickType::kKeyframe, kickstack::KickType::kDmp}) {
     TrialOutcome out[2];
     std::vector<Eigen::VectorXd> readings[2], commands[2];  // the right kick's mirrored back
     for (const Side leg : {Side::kLeft, Side::kRight}) {
       const int k = leg == Side::kRight;
-      TrialSpec s;
-      s.condition = "mirror";
-      s.seed = TrialSeed(1000, "keyframe_left", 3);  // every default perturbation and noise on
-      s.p_WBall = res->NominalBall(leg);
-      s.mirrored = k;
+      // Every default perturbation and the sensor noise on; the right kick mirrors the left.
+      const engine::KickCondition c =
+          k ? Kick(type, leg, "right", "keyframe_left") : Kick(type, leg, "keyframe_left");
       out[k] = RunTrial(
-          model, s,
-          [&](const RobotModel&, const TrialSpec&, const TrialContext& c) {
-            kickstack::KickRequest r;
-            r.type = type;
-            r.kick_leg = leg;
-            r.p_WBall = c.p_WBall_perceived;
-            return std::make_unique<kickstack::KickEngine>(res, r);
-          },
+          model, setup.Spec(c, 1000, 3), setup.Factory(c),
           [&](const SimWorld&, const kickstack::Controller&, const SensorReading& r, const Eigen::VectorXd& command) {
             readings[k].push_back(k ? robot_model::MirrorConfiguration(map, r.joint_angles) : r.joint_angles);
             commands[k].push_back(k ? robot_model::MirrorConfiguration(map, command) : command);

@@ -22,9 +22,9 @@
 
 #include <Eigen/Core>
 
-#include "apps/kick_condition.h"
+#include "engine/condition.h"
 
-namespace kickbench::apps {
+namespace kickbench::engine {
 
 // Published values of one condition (e.g. the paper's table column).
 struct ReferenceValues {
@@ -71,4 +71,4 @@ Suite LoadSuite(const std::string& path);
 // The same from text (`source` names it in messages).
 Suite ParseSuite(const std::string& text, const std::string& source);
 
-}  // namespace kickbench::apps
+}  // namespace kickbench::engine

@@ -1,4 +1,4 @@
-#include "apps/suite.h"
+#include "engine/suite.h"
 
 #include <algorithm>
 
@@ -11,10 +11,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "apps/output.h"
+#include "engine/files.h"
 #include "robot_model/toml_reader.h"
 
-namespace kickbench::apps {
+namespace kickbench::engine {
 namespace {
 
 using robot_model::TomlTableReader;
@@ -235,4 +235,4 @@ Suite ParseSuite(const std::string& text, const std::string& source) {
 
 Suite LoadSuite(const std::string& path) { return ParseSuite(ReadFileOrThrow(path, "suite"), path); }
 
-}  // namespace kickbench::apps
+}  // namespace kickbench::engine

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/condition.h"
 #include "harness/trial.h"
 #include "kickstack/kick_engine.h"
 #include "robot_model/leg_ik.h"
@@ -24,23 +25,14 @@ struct SwingRun {
 
 SwingRun RunFullSpeedSeed2Trial13(double swing_speed_fraction) {
   const robot_model::RobotModel& model = DefaultModel();
-  kickstack::KickEngineParams params;
-  params.swing_speed_fraction = swing_speed_fraction;
-  const auto resources = kickstack::KickEngineResources::Create(
-      model, kickstack::LoadKeyframeKick(kickstack::DefaultKeyframeKickPath()), params);
-  TrialSpec spec;  // as `kickbench kick --kick dmp --leg left --name full_speed --seed 2` builds it
-  spec.condition = "full_speed";
-  spec.index = 13;
-  spec.seed = TrialSeed(2, spec.condition, spec.index);
-  spec.p_WBall = resources->NominalBall(robot_model::Side::kLeft);
-  const ControllerFactory factory = [resources](const robot_model::RobotModel&, const TrialSpec&,
-                                                const TrialContext& context) {
-    kickstack::KickRequest r;
-    r.type = kickstack::KickType::kDmp;
-    r.kick_leg = robot_model::Side::kLeft;
-    r.p_WBall = context.p_WBall_perceived;
-    return std::make_unique<kickstack::KickEngine>(resources, r);
-  };
+  engine::KickCondition c;  // as `kickbench kick --kick dmp --leg left --name full_speed --seed 2` builds it
+  c.name = "full_speed";
+  c.kick = kickstack::KickType::kDmp;
+  c.leg = robot_model::Side::kLeft;
+  c.engine.swing_speed_fraction = swing_speed_fraction;
+  const engine::KickSetup setup(model);
+  const TrialSpec spec = setup.Spec(c, 2, 13);
+  const ControllerFactory factory = setup.Factory(c);
   const robot_model::LegGeometry leg = robot_model::GetLegGeometry(model, robot_model::Side::kLeft);
   const double dt = model.actuation().control_period;
   SwingRun run;

@@ -1,14 +1,14 @@
-#include "apps/suite_report.h"
+#include "engine/report.h"
 
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "apps/output.h"
+#include "engine/files.h"
 #include "stats/reported_statistics.h"
 #include "stats/welch.h"
 
-namespace kickbench::apps {
+namespace kickbench::engine {
 namespace {
 
 // A p-value: 3 significant digits.
@@ -145,4 +145,4 @@ std::string SuiteTableMarkdown(const Suite& suite, const std::vector<nlohmann::j
   return md.str();
 }
 
-}  // namespace kickbench::apps
+}  // namespace kickbench::engine

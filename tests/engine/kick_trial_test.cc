@@ -3,6 +3,7 @@
 // properties that hold for every kick.
 #include <gtest/gtest.h>
 
+#include "engine/condition.h"
 #include "harness/trial.h"
 #include "kickstack/kick_engine.h"
 #include "tests/robot_model/test_util.h"
@@ -12,29 +13,42 @@ namespace {
 
 using robot_model::testing::DefaultModel;
 
-std::shared_ptr<const kickstack::KickEngineResources> Resources() {
-  static const auto r = kickstack::KickEngineResources::Create(
-      DefaultModel(), kickstack::LoadKeyframeKick(kickstack::DefaultKeyframeKickPath()));
-  return r;
+const engine::KickSetup& Setup() {
+  static const engine::KickSetup setup(DefaultModel());
+  return setup;
 }
 
-ControllerFactory Kick(kickstack::KickType type) {
-  return [type](const robot_model::RobotModel&, const TrialSpec&, const TrialContext& context) {
-    kickstack::KickRequest r;
-    r.type = type;
-    r.kick_leg = robot_model::Side::kLeft;
-    r.p_WBall = context.p_WBall_perceived;
-    return std::make_unique<kickstack::KickEngine>(Resources(), r);
-  };
+engine::KickCondition LeftKick(kickstack::KickType type) {
+  engine::KickCondition c;
+  c.name = "test_left";
+  c.kick = type;
+  c.leg = robot_model::Side::kLeft;
+  return c;
 }
 
-TrialSpec LeftKickSpec(int index) {
-  TrialSpec s;
-  s.condition = "test_left";
-  s.index = index;
-  s.seed = TrialSeed(7, s.condition, index);
-  s.p_WBall = Resources()->NominalBall(robot_model::Side::kLeft);
-  return s;
+ControllerFactory Kick(kickstack::KickType type) { return Setup().Factory(LeftKick(type)); }
+
+// Trial `index` of the left kick with suite seed 7 (the built-in perturbations).
+TrialSpec LeftKickSpec(int index) { return Setup().Spec(LeftKick(kickstack::KickType::kDmp), 7, index); }
+
+// Every value of two outcomes is the same double (not merely the same printed row).
+void ExpectIdentical(const TrialOutcome& a, const TrialOutcome& b) {
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.fell, b.fell);
+  EXPECT_EQ(a.p_WBallStart, b.p_WBallStart);
+  EXPECT_EQ(a.p_WBallRest, b.p_WBallRest);
+  EXPECT_EQ(a.distance, b.distance);
+  EXPECT_EQ(a.angle, b.angle);
+  EXPECT_EQ(a.contact_time, b.contact_time);
+  EXPECT_EQ(a.contact_link, b.contact_link);
+  EXPECT_EQ(a.contact_link_speed, b.contact_link_speed);
+  EXPECT_EQ(a.v_WImpactPoint, b.v_WImpactPoint);
+  EXPECT_EQ(a.separation_time, b.separation_time);
+  EXPECT_EQ(a.v_WBallLaunch, b.v_WBallLaunch);
+  EXPECT_EQ(a.w_WBallLaunch, b.w_WBallLaunch);
+  EXPECT_EQ(a.max_zmp_excursion, b.max_zmp_excursion);
+  EXPECT_EQ(a.motion_end_time, b.motion_end_time);
+  EXPECT_EQ(a.sim_time, b.sim_time);
 }
 
 TEST(KickTrial, DmpKickHitsTheBallWithTheKickFootWithoutFalling) {
@@ -77,7 +91,7 @@ TEST(KickTrial, SerialAndTwoThreadsGiveIdenticalRows) {
   const auto serial = RunTrials(DefaultModel(), specs, Kick(kickstack::KickType::kKeyframe), 1);
   const auto parallel = RunTrials(DefaultModel(), specs, Kick(kickstack::KickType::kKeyframe), 2);
   for (size_t i = 0; i < specs.size(); ++i) {
-    EXPECT_EQ(TrialCsvRow(serial[i]), TrialCsvRow(parallel[i]));
+    ExpectIdentical(serial[i], parallel[i]);
     EXPECT_EQ(serial[i].status, "ok");
   }
 }

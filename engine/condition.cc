@@ -1,0 +1,86 @@
+#include "engine/condition.h"
+
+#include <regex>
+#include <stdexcept>
+
+#include "kickstack/keyframe_kick.h"
+
+namespace kickbench::engine {
+
+bool IsValidConditionName(const std::string& name) {
+  static const std::regex kName("[A-Za-z0-9_-]{1,64}");
+  return std::regex_match(name, kName);
+}
+
+kickstack::KickType ParseKickType(const std::string& option, const std::string& value) {
+  if (value == "dmp") return kickstack::KickType::kDmp;
+  if (value == "keyframe") return kickstack::KickType::kKeyframe;
+  throw std::invalid_argument(option + ": expected keyframe or dmp, got '" + value + "'");
+}
+
+robot_model::Side ParseLeg(const std::string& option, const std::string& value) {
+  if (value == "left") return robot_model::Side::kLeft;
+  if (value == "right") return robot_model::Side::kRight;
+  throw std::invalid_argument(option + ": expected left or right, got '" + value + "'");
+}
+
+KickSetup::KickSetup(const robot_model::RobotModel& model)
+    : model_(model),
+      resources_(kickstack::KickEngineResources::Create(
+          model, kickstack::LoadKeyframeKick(kickstack::DefaultKeyframeKickPath()))) {}
+
+std::shared_ptr<const kickstack::KickEngineResources> KickSetup::Resources(const KickCondition& c) const {
+  if (c.keyframe_file.empty() && c.engine == kickstack::KickEngineParams{}) return resources_;
+  const std::string file = c.keyframe_file.empty() ? kickstack::DefaultKeyframeKickPath().string() : c.keyframe_file;
+  return kickstack::KickEngineResources::Create(model_, kickstack::LoadKeyframeKick(file), c.engine);
+}
+
+namespace {
+
+harness::TrialSpec MakeSpec(const kickstack::KickEngineResources& resources, const KickCondition& c,
+                            uint64_t suite_seed, int index) {
+  harness::TrialSpec s;
+  s.condition = c.name;
+  s.index = index;
+  s.seed = harness::TrialSeed(suite_seed, c.mirror_of.empty() ? c.name : c.mirror_of, index);
+  s.mirrored = !c.mirror_of.empty();
+  s.p_WBall = resources.NominalBall(c.leg) + c.ball_offset;
+  s.kick_direction = 0.0;
+  s.perturbations = c.perturbations;
+  s.world = c.world;
+  return s;
+}
+
+}  // namespace
+
+harness::TrialSpec KickSetup::Spec(const KickCondition& c, uint64_t suite_seed, int index) const {
+  return MakeSpec(*Resources(c), c, suite_seed, index);
+}
+
+std::vector<harness::TrialSpec> KickSetup::Specs(const KickCondition& c, uint64_t suite_seed, int trials) const {
+  const auto resources = Resources(c);
+  std::vector<harness::TrialSpec> specs;
+  for (int i = 0; i < trials; ++i) specs.push_back(MakeSpec(*resources, c, suite_seed, i));
+  return specs;
+}
+
+harness::ControllerFactory KickSetup::Factory(const KickCondition& c) const {
+  auto resources = Resources(c);
+  return [resources, c](const robot_model::RobotModel&, const harness::TrialSpec&,
+                        const harness::TrialContext& context) {
+    kickstack::KickRequest r;
+    r.type = c.kick;
+    r.kick_leg = c.leg;
+    r.p_WBall = context.p_WBall_perceived;
+    r.speed_fraction = c.speed_fraction;
+    return std::make_unique<kickstack::KickEngine>(resources, r);
+  };
+}
+
+std::vector<harness::TrialOutcome> RunCondition(const robot_model::RobotModel& model, const KickSetup& setup,
+                                                const KickCondition& c, int trials, uint64_t suite_seed,
+                                                const Executor& executor, const Progress& progress) {
+  return executor.Run(model, setup.Specs(c, suite_seed, trials), setup.Factory(c), progress);
+}
+
+}  // namespace kickbench::engine

@@ -1,0 +1,69 @@
+// A kick condition (kick type, leg, ball offset, speed, perturbations, world) and the one
+// factory that turns it into trials: condition -> trial specs -> kick controller (KickSetup),
+// used by the commands, the tests and the benchmarks alike.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/executor.h"
+#include "harness/trial.h"
+#include "kickstack/kick_engine.h"
+#include "robot_model/robot_model.h"
+
+namespace kickbench::engine {
+
+struct KickCondition {
+  std::string name;
+  kickstack::KickType kick = kickstack::KickType::kDmp;
+  robot_model::Side leg = robot_model::Side::kLeft;
+  Eigen::Vector2d ball_offset = Eigen::Vector2d::Zero();  // m, from the nominal position
+  double speed_fraction = 1.0;
+  harness::Perturbations perturbations;
+  harness::WorldConfig world;  // physics settings (before the trial's perturbations)
+  kickstack::KickEngineParams engine;  // the kick engine's parameters
+  std::string keyframe_file;           // the key-frame kick (empty: the default file)
+  // The mirror image of another condition's trials (suite key `mirror_of`): the trial seeds
+  // of condition `mirror_of`, its perturbations mirrored (harness::TrialSpec::mirrored).
+  std::string mirror_of;
+};
+
+// A condition name names a directory and a CSV cell, and seeds the trials: 1-64 letters,
+// digits, '_' or '-'.
+bool IsValidConditionName(const std::string& name);
+
+kickstack::KickType ParseKickType(const std::string& option, const std::string& value);
+robot_model::Side ParseLeg(const std::string& option, const std::string& value);
+
+// The shared, immutable part: the model and the kick engine's resources (those of the
+// default parameters and key-frame file; a condition with other ones gets its own).
+class KickSetup {
+ public:
+  explicit KickSetup(const robot_model::RobotModel& model);
+  // Trial `index` of `c` in a suite seeded with `suite_seed`: its seed, the nominal ball plus
+  // the condition's offset, the perturbations and world settings.
+  harness::TrialSpec Spec(const KickCondition& c, uint64_t suite_seed, int index) const;
+  // Trials 0 .. trials-1 of `c`.
+  std::vector<harness::TrialSpec> Specs(const KickCondition& c, uint64_t suite_seed, int trials) const;
+  // The kick controller of `c` for each trial (the engine resources are built once here).
+  harness::ControllerFactory Factory(const KickCondition& c) const;
+  // The kick engine's resources for `c`.
+  std::shared_ptr<const kickstack::KickEngineResources> Resources(const KickCondition& c) const;
+  const robot_model::RobotModel& model() const { return model_; }
+
+ private:
+  const robot_model::RobotModel& model_;
+  std::shared_ptr<const kickstack::KickEngineResources> resources_;
+};
+
+// Runs `trials` kicks of `c` (trial seeds from `suite_seed`) with `executor`; `progress(done)`
+// is called after each kick. Results in trial order, independent of the executor.
+std::vector<harness::TrialOutcome> RunCondition(const robot_model::RobotModel& model, const KickSetup& setup,
+                                                const KickCondition& c, int trials, uint64_t suite_seed,
+                                                const Executor& executor, const Progress& progress = {});
+
+}  // namespace kickbench::engine

@@ -1,0 +1,78 @@
+#include "engine/files.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace kickbench::engine {
+
+void WriteFileAtomically(const std::string& path, const std::string& content) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  std::error_code ec;
+  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
+  const fs::path tmp = target.string() + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw std::invalid_argument("cannot write " + path + ": cannot create " + tmp.string());
+    out << content;
+    out.flush();
+    if (!out) throw std::invalid_argument("cannot write " + path + ": write failed");
+  }
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp);
+    throw std::invalid_argument("cannot write " + path + ": " + ec.message());
+  }
+}
+
+std::string ReadFileOrThrow(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(what + " " + path + ": expected a readable file, could not open it");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string ContentHash(std::string_view bytes) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buffer[24];
+  std::snprintf(buffer, sizeof(buffer), "%016llx", static_cast<unsigned long long>(h));
+  return buffer;
+}
+
+std::string CodeVersion() { return KICKBENCH_VERSION; }
+std::string BuildType() { return KICKBENCH_BUILD_TYPE; }
+
+nlohmann::json ContextBlock(int threads, uint64_t seed) {
+  char host[256] = "unknown";
+  ::gethostname(host, sizeof host - 1);
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return {{"code_version", KICKBENCH_VERSION},
+          {"build_type", KICKBENCH_BUILD_TYPE},
+          {"host", host},
+          {"threads", threads},
+          {"seed", seed},
+          {"date", date}};
+}
+
+
+std::string Format(const char* format, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), format, value);
+  return buffer;
+}
+
+}  // namespace kickbench::engine

@@ -1,0 +1,155 @@
+#include "engine/runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <map>
+
+#include "engine/condition.h"
+#include "engine/files.h"
+#include "engine/report.h"
+#include "engine/results.h"
+#include "engine/trace.h"
+#include "kickstack/keyframe_kick.h"
+#include "stats/csv_table.h"
+
+namespace kickbench::engine {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kDoneMarker = ".complete";
+constexpr const char* kManifest = "manifest.json";
+
+std::string ReadFile(const fs::path& path) { return ReadFileOrThrow(path.string(), "result file"); }
+
+}  // namespace
+
+nlohmann::json SuiteManifest(const Suite& suite, const std::string& robot_sidecar) {
+  std::string data;  // every data file's name and bytes, in order
+  for (const fs::path& dir : {fs::path(robot_sidecar).parent_path(), kickstack::DefaultKeyframeKickPath().parent_path()}) {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.is_regular_file()) files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const fs::path& f : files) data += f.filename().string() + '\0' + ReadFile(f);
+  }
+  return {{"suite_hash", suite.hash},
+          {"binary_hash", ContentHash(ReadFile("/proc/self/exe"))},
+          {"data_hash", ContentHash(data)},
+          {"robot", robot_sidecar}};
+}
+
+SuiteRunResult RunSuite(const Suite& suite, const robot_model::RobotModel& model, const SuiteRunOptions& o,
+                        const Executor& executor, const std::function<void(const SuiteRunEvent&)>& events) {
+  const auto emit = [&](SuiteRunEvent e) {
+    if (events) events(e);
+  };
+  fs::path out = fs::path(o.out.empty() ? "results/" + suite.name : o.out).lexically_normal();
+  if (out.filename().empty()) out = out.parent_path();
+  const fs::path staging = out.parent_path() / ("." + out.filename().string() + ".partial");
+  const nlohmann::json manifest = SuiteManifest(suite, o.robot_sidecar);
+
+  // Resume, or start afresh.
+  if (fs::exists(staging)) {
+    bool same = false;
+    if (!o.restart && fs::exists(staging / kManifest)) {
+      try {
+        same = nlohmann::json::parse(ReadFile(staging / kManifest)) == manifest;
+      } catch (const nlohmann::json::exception&) {
+      }
+    }
+    if (!same) {
+      SuiteRunEvent e;
+      e.kind = SuiteRunEvent::Kind::kDiscarded;
+      e.note = "discarding the unfinished run in " + staging.string() + " (" +
+               (o.restart ? "--restart" : "the suite, the binary or the data changed") + ")";
+      emit(e);
+      fs::remove_all(staging);
+    }
+  }
+  fs::create_directories(staging);
+  if (!fs::exists(staging / kManifest)) WriteFileAtomically((staging / kManifest).string(), manifest.dump(2) + "\n");
+
+  const KickSetup setup(model);
+  nlohmann::json context = ContextBlock(o.threads, suite.seed);
+  context["suite"] = {{"name", suite.name}, {"path", suite.path}, {"hash", suite.hash}, {"trials", suite.trials}};
+  context["robot"] = model.name();
+  const int n = static_cast<int>(suite.conditions.size());
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  SuiteRunResult result;
+  for (int i = 0; i < n; ++i) {
+    const SuiteCondition& c = suite.conditions[i];
+    const fs::path dir = staging / c.condition.name;
+    if (fs::exists(dir / kDoneMarker)) {
+      ++result.resumed;
+      SuiteRunEvent e;
+      e.kind = SuiteRunEvent::Kind::kKept;
+      e.condition = i;
+      emit(e);
+      continue;
+    }
+    fs::remove_all(dir);
+    const double t0 = elapsed();
+    const auto progress = [&](int done) {
+      SuiteRunEvent e;
+      e.kind = SuiteRunEvent::Kind::kProgress;
+      e.condition = i;
+      e.done = done;
+      e.elapsed_s = elapsed();
+      e.condition_s = e.elapsed_s - t0;
+      emit(e);
+    };
+    const auto outcomes = RunCondition(model, setup, c.condition, suite.trials, suite.seed, executor, progress);
+    WriteConditionResults(dir.string(), c.condition, outcomes, context);
+    if (c.trace) WriteKickTrace(model, setup, c.condition, setup.Spec(c.condition, suite.seed, 0), dir.string());
+    WriteFileAtomically((dir / kDoneMarker).string(), "");
+    ++result.run;
+    SuiteRunEvent e;
+    e.kind = SuiteRunEvent::Kind::kConditionDone;
+    e.condition = i;
+    e.elapsed_s = elapsed();
+    e.condition_s = e.elapsed_s - t0;
+    e.note = ThroughputNote(outcomes, e.condition_s);
+    emit(e);
+  }
+
+  // The suite's files, from the condition directories alone (so a resumed run writes what
+  // an uninterrupted one does).
+  std::string csv;
+  std::vector<nlohmann::json> summaries;
+  std::map<std::string, ConditionSamples> samples;
+  for (const SuiteCondition& c : suite.conditions) {
+    const fs::path dir = staging / c.condition.name;
+    const std::string rows = ReadFile(dir / "trials.csv");
+    const size_t header_end = rows.find('\n') + 1;
+    if (csv.empty()) csv = rows.substr(0, header_end);
+    csv += rows.substr(header_end);
+    summaries.push_back(nlohmann::json::parse(ReadFile(dir / "summary.json"))["conditions"][0]);
+    const stats::CsvTable table = stats::CsvTable::Parse(rows, (dir / "trials.csv").string());
+    samples[c.condition.name] = {table.NumericColumn("distance_m"), table.NumericColumn("angle_deg").cwiseAbs()};
+  }
+  std::vector<nlohmann::json> comparisons;
+  for (const SuiteComparison& cmp : suite.comparisons) {
+    comparisons.push_back(RunComparison(cmp, samples.at(cmp.less), samples.at(cmp.greater)));
+  }
+  result.doc = {{"context", context}, {"conditions", summaries}, {"comparisons", comparisons}};
+  WriteFileAtomically((staging / "trials.csv").string(), csv);
+  WriteFileAtomically((staging / "summary.json").string(), result.doc.dump(2) + "\n");
+  WriteFileAtomically((staging / "table.md").string(), SuiteTableMarkdown(suite, summaries, comparisons));
+
+  // Into place.
+  fs::remove_all(out);
+  fs::rename(staging, out);
+  fs::remove(out / kManifest);
+  for (const SuiteCondition& c : suite.conditions) fs::remove(out / c.condition.name / kDoneMarker);
+  result.out = out.string();
+  result.elapsed_s = elapsed();
+  return result;
+}
+
+}  // namespace kickbench::engine

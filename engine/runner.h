@@ -1,0 +1,60 @@
+// Runs every condition of a suite into one results directory: trials.csv (all conditions),
+// summary.json, table.md, and per condition <name>/ with its trials, summary and rest-position
+// figure (plus the trace when asked for).
+//
+// Robustness: everything is written into a staging directory next to the output
+// (.<name>.partial) and renamed into place only when the whole suite is done, so a reader
+// never finds partial results looking complete. A condition in the staging directory counts
+// as done once its marker file exists (written last). An interrupted run, started again with
+// the same suite, binary and data files (the manifest), resumes at the first unfinished
+// condition; if any of them changed it starts afresh. Trials depend only on the suite, the
+// condition, the trial index and the code, so a resumed run ends with byte-identical files.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/executor.h"
+#include "engine/suite.h"
+#include "robot_model/robot_model.h"
+
+namespace kickbench::engine {
+
+struct SuiteRunOptions {
+  std::string out;            // results directory; empty: results/<suite name>
+  std::string robot_sidecar;  // the sidecar `model` was loaded from (for the manifest)
+  bool restart = false;       // discard an unfinished earlier run instead of resuming it
+  int threads = 0;            // recorded in the context block
+};
+
+// What the runner reports while it works (for progress lines).
+struct SuiteRunEvent {
+  enum class Kind { kDiscarded, kKept, kProgress, kConditionDone };
+  Kind kind = Kind::kProgress;
+  int condition = 0;   // index into suite.conditions
+  int done = 0;        // kicks of this condition done (kProgress)
+  double elapsed_s = 0;
+  double condition_s = 0;  // wall time of this condition so far
+  std::string note;    // kDiscarded: why; kConditionDone: the throughput note
+};
+
+struct SuiteRunResult {
+  std::string out;                          // where the results are
+  nlohmann::json doc;                       // summary.json: {context, conditions, comparisons}
+  int run = 0, resumed = 0;                 // conditions run now / kept from an earlier run
+  double elapsed_s = 0;
+};
+
+// The manifest of a run: what the results depend on besides the suite (this binary and the
+// data files read at run time: the robot description, the key-frame kick).
+nlohmann::json SuiteManifest(const Suite& suite, const std::string& robot_sidecar);
+
+// Runs (or resumes) `suite` on `model` with `executor`. Throws std::invalid_argument for
+// files it cannot write.
+SuiteRunResult RunSuite(const Suite& suite, const robot_model::RobotModel& model, const SuiteRunOptions& options,
+                        const Executor& executor, const std::function<void(const SuiteRunEvent&)>& events = {});
+
+}  // namespace kickbench::engine

@@ -1,0 +1,62 @@
+#include "engine/world_settings.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace kickbench::engine {
+namespace {
+
+std::string Number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace
+
+harness::WorldConfig ResolveWorld(const WorldSettings& s, const std::function<std::string(const std::string& key)>& name) {
+  const auto fail = [&](const std::string& key, const std::string& expected, const std::string& got) {
+    throw std::invalid_argument(name(key) + ": expected " + expected + ", got " + got);
+  };
+  harness::WorldConfig w;
+  if (s.actuation == "motor_constraint") {
+    w.actuation = harness::Actuation::kMotorConstraint;
+  } else if (s.actuation != "dc_motor") {
+    fail("actuation", "dc_motor or motor_constraint", "'" + s.actuation + "'");
+  }
+  if (s.solver == "dantzig") {
+    w.solver = harness::ContactSolver::kDantzig;
+  } else if (s.solver != "pgs") {
+    fail("solver", "pgs or dantzig", "'" + s.solver + "'");
+  }
+  if (s.solver_iterations < 1 || s.solver_iterations > 10000) {
+    fail("solver_iterations", "a count in [1, 10000]", std::to_string(s.solver_iterations));
+  }
+  w.solver_iterations = s.solver_iterations;
+  const double steps_per_cycle = 10.0 / s.physics_step_ms;
+  if (!(s.physics_step_ms >= 0.01 && s.physics_step_ms <= 10.0) ||
+      std::abs(steps_per_cycle - std::round(steps_per_cycle)) > 1e-9) {
+    fail("physics_step_ms", "a step in [0.01, 10] ms dividing 10 ms", Number(s.physics_step_ms));
+  }
+  w.physics_step = s.physics_step_ms * 1e-3;
+  if (!(s.ball_contact_stiffness_N_m >= 0 && s.ball_contact_stiffness_N_m <= 1e9)) {
+    fail("ball_contact_stiffness_N_m", "a stiffness in [0, 1e9] N/m", Number(s.ball_contact_stiffness_N_m));
+  }
+  w.ball.contact_stiffness = s.ball_contact_stiffness_N_m;
+  if (s.ball_contact != "impulse" && s.ball_contact != "bullet") {
+    fail("ball_contact", "impulse or bullet", "'" + s.ball_contact + "'");
+  }
+  w.ball.impulse_impact = s.ball_contact == "impulse";
+  return w;
+}
+
+nlohmann::json WorldContext(const harness::WorldConfig& w) {
+  return {{"actuation", w.actuation == harness::Actuation::kDcMotor ? "dc_motor" : "motor_constraint"},
+          {"solver", w.solver == harness::ContactSolver::kPgs ? "pgs" : "dantzig"},
+          {"ball_contact_stiffness_N_m", w.ball.contact_stiffness},
+          {"ball_contact", w.ball.impulse_impact ? "impulse" : "bullet"},
+          {"solver_iterations", w.solver_iterations},
+          {"physics_step_s", w.physics_step}};
+}
+
+}  // namespace kickbench::engine
