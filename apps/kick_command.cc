@@ -10,6 +10,8 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -41,6 +43,8 @@ struct KickOptions {
   bool json = false;
   std::string robot;
   std::string name;  // condition name (seeds); default <kick>_<leg>
+  std::vector<std::string> engine;  // NAME=VALUE kick-engine parameters
+  std::string keyframe_file;
   std::string actuation = "dc_motor";
   std::string solver = "pgs";
   double ball_contact_stiffness = 0.0;
@@ -69,6 +73,11 @@ int RunKick(const KickOptions& o) {
   if (o.trace_trial >= o.trials) {
     throw std::invalid_argument("option --trace-trial: expected a trial index below --trials " +
                                 std::to_string(o.trials) + ", got " + std::to_string(o.trace_trial));
+  }
+  for (const std::string& a : o.engine) engine::SetEngineParam("--engine", a, &condition.engine);
+  if (!o.keyframe_file.empty()) {
+    ReadFileOrThrow(o.keyframe_file, "option --keyframe-file:");
+    condition.keyframe_file = o.keyframe_file;
   }
   engine::WorldSettings world;
   world.actuation = o.actuation;
@@ -152,6 +161,10 @@ void RegisterKickCommand(CLI::App& app, CommandRegistry& registry) {
       ->capture_default_str();
   kick->add_option("--physics-step-ms", o->physics_step_ms, "Physics step (ms; must divide the 10 ms control period)")
       ->capture_default_str();
+  kick->add_option("--engine", o->engine,
+                   "A kick-engine parameter NAME=VALUE (repeatable; names: docs/suites.md, e.g. swing_speed_fraction=1.25)");
+  kick->add_option("--keyframe-file", o->keyframe_file,
+                   "Another key-frame kick file (TOML, kickstack/data/keyframe_kick.toml's format; the DMP imitates it too)");
   kick->add_option("--name", o->name,
                    "Condition name, which the trial seeds derive from (default <kick>_<leg>; a suite "
                    "condition's name replays its trials)");

@@ -47,6 +47,7 @@ void PrintPlan(const engine::Suite& suite) {
                 c.ball_offset.y() * 1e3, c.speed_fraction, sc.trace ? ", trace" : "",
                 sc.reference ? ", with reference values" : "");
     if (!c.mirror_of.empty()) std::printf("    the mirror image of %s's trials (its seeds)\n", c.mirror_of.c_str());
+    std::printf("    variant: %s\n", engine::VariantJson(c).dump().c_str());
     std::printf("    ball placement %s m, perception %s m, initial joints %s rad, actuator gain %s, torque %s, "
                 "rolling deceleration %s, worn joints p = %g, sensor noise %s\n",
                 p.ball_placement.Describe().c_str(), p.ball_perception.Describe().c_str(),

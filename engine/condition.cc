@@ -2,6 +2,8 @@
 
 #include <regex>
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
 
 #include "kickstack/keyframe_kick.h"
 
@@ -10,6 +12,43 @@ namespace kickbench::engine {
 bool IsValidConditionName(const std::string& name) {
   static const std::regex kName("[A-Za-z0-9_-]{1,64}");
   return std::regex_match(name, kName);
+}
+
+void SetEngineParam(const std::string& option, const std::string& assignment, kickstack::KickEngineParams* params) {
+  const size_t eq = assignment.find('=');
+  const std::string name = assignment.substr(0, eq), value = eq == std::string::npos ? "" : assignment.substr(eq + 1);
+  std::string known;
+  for (const kickstack::KickEngineParamField& f : kickstack::KickEngineParamFields()) {
+    known += (known.empty() ? "" : ", ") + std::string(f.name);
+    if (name != f.name) continue;
+    const auto fail = [&](const char* expected) {
+      throw std::invalid_argument("option " + option + ": " + name + ": expected " + expected + ", got '" + value + "'");
+    };
+    std::visit([&](auto member) {
+      using T = std::remove_reference_t<decltype(params->*member)>;
+      if constexpr (std::is_same_v<T, bool>) {
+        if (value != "true" && value != "false") fail("true or false");
+        params->*member = value == "true";
+      } else {
+        T parsed{};
+        size_t used = 0;
+        try {
+          if constexpr (std::is_same_v<T, int>) {
+            parsed = std::stoi(value, &used);
+          } else {
+            parsed = std::stod(value, &used);
+          }
+        } catch (const std::logic_error&) {  // no number, or out of range
+          used = 0;
+        }
+        if (used == 0 || used != value.size()) fail(std::is_same_v<T, int> ? "a whole number" : "a number");
+        params->*member = parsed;
+      }
+    }, f.field);
+    return;
+  }
+  throw std::invalid_argument("option " + option + ": expected NAME=VALUE with NAME one of " + known + ", got '" +
+                              assignment + "'");
 }
 
 kickstack::KickType ParseKickType(const std::string& option, const std::string& value) {

@@ -26,7 +26,9 @@ struct KickCondition {
   harness::Perturbations perturbations;
   harness::WorldConfig world;  // physics settings (before the trial's perturbations)
   kickstack::KickEngineParams engine;  // the kick engine's parameters
-  std::string keyframe_file;           // the key-frame kick (empty: the default file)
+  std::string keyframe_file;           // the key-frame kick, which the DMP imitates too
+                                       // (empty: kickstack's default file)
+  std::string robot_sidecar;           // another robot (empty: the run's robot)
   // The mirror image of another condition's trials (suite key `mirror_of`): the trial seeds
   // of condition `mirror_of`, its perturbations mirrored (harness::TrialSpec::mirrored).
   std::string mirror_of;
@@ -35,6 +37,11 @@ struct KickCondition {
 // A condition name names a directory and a CSV cell, and seeds the trials: 1-64 letters,
 // digits, '_' or '-'.
 bool IsValidConditionName(const std::string& name);
+
+// Sets one kick-engine parameter from "NAME=VALUE" (kickstack::KickEngineParamFields; a bool
+// is true/false, an int a whole number); throws std::invalid_argument naming `option`, the
+// known names or the expected value.
+void SetEngineParam(const std::string& option, const std::string& assignment, kickstack::KickEngineParams* params);
 
 kickstack::KickType ParseKickType(const std::string& option, const std::string& value);
 robot_model::Side ParseLeg(const std::string& option, const std::string& value);

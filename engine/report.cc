@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "engine/files.h"
+#include "engine/results.h"
+#include "engine/world_settings.h"
 #include "stats/reported_statistics.h"
 #include "stats/welch.h"
 
@@ -116,6 +118,17 @@ std::string SuiteTableMarkdown(const Suite& suite, const std::vector<nlohmann::j
     md << "\nInconsistent reference values (found by the checks of stats/reported_statistics.h):\n\n";
     for (size_t i = 0; i < flags.size(); ++i) md << "(" << i + 1 << ") " << flags[i] << "\n";
   }
+  std::string variants;
+  for (const SuiteCondition& c : suite.conditions) {
+    const nlohmann::json v = VariantJson(c.condition);
+    std::string what;
+    for (const auto& [name, value] : v["engine"].items()) what += (what.empty() ? "" : ", ") + name + " = " + value.dump();
+    if (v.contains("keyframe_file")) what += (what.empty() ? "" : ", ") + std::string("key-frame file ") + v["keyframe_file"].get<std::string>();
+    if (v.contains("robot")) what += (what.empty() ? "" : ", ") + std::string("robot ") + v["robot"].get<std::string>();
+    if (v["world"] != WorldContext(harness::WorldConfig{})) what += (what.empty() ? "" : ", ") + std::string("world ") + v["world"].dump();
+    if (!what.empty()) variants += "- `" + c.condition.name + "`: " + what + "\n";
+  }
+  if (!variants.empty()) md << "\nVariants (what a condition changes from the built-in kick):\n\n" << variants;
   if (!comparisons.empty()) {
     md << "\nComparisons (one-sided Welch t-tests):\n\n";
     md << "| hypothesis | means | t | df | p | significant |\n|---|---|---:|---:|---:|---|\n";

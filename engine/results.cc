@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <variant>
 
 #include "engine/files.h"
+#include "engine/world_settings.h"
 #include "plotting/figure.h"
 #include "stats/kick_statistics.h"
 #include "stats/proportion.h"
@@ -46,6 +48,20 @@ nlohmann::json Summary(const stats::SampleSummary& s, double scale = 1.0) {
 
 }  // namespace
 
+nlohmann::json VariantJson(const KickCondition& c) {
+  nlohmann::json engine = nlohmann::json::object();
+  const kickstack::KickEngineParams defaults;
+  for (const kickstack::KickEngineParamField& f : kickstack::KickEngineParamFields()) {
+    std::visit([&](auto member) {
+      if (c.engine.*member != defaults.*member) engine[f.name] = c.engine.*member;
+    }, f.field);
+  }
+  nlohmann::json j = {{"engine", engine}, {"world", WorldContext(c.world)}};
+  if (!c.keyframe_file.empty()) j["keyframe_file"] = c.keyframe_file;
+  if (!c.robot_sidecar.empty()) j["robot"] = c.robot_sidecar;
+  return j;
+}
+
 nlohmann::json SummarizeCondition(const KickCondition& c, const std::vector<harness::TrialOutcome>& outcomes) {
   const int n = static_cast<int>(outcomes.size());
   Eigen::MatrixXd start(n, 2), rest(n, 2);
@@ -69,6 +85,7 @@ nlohmann::json SummarizeCondition(const KickCondition& c, const std::vector<harn
   j["leg"] = robot_model::SideName(c.leg);
   j["ball_offset_mm"] = {c.ball_offset.x() * 1e3, c.ball_offset.y() * 1e3};
   j["speed_fraction"] = c.speed_fraction;
+  j["variant"] = VariantJson(c);
   j["kicks"] = n;
   j["falls"] = falls;
   const stats::ProportionInterval fall_rate = stats::ClopperPearson(falls, n);

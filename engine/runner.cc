@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <memory>
 
 #include "engine/condition.h"
 #include "engine/files.h"
@@ -11,6 +12,7 @@
 #include "engine/results.h"
 #include "engine/trace.h"
 #include "kickstack/keyframe_kick.h"
+#include "robot_model/mirror.h"
 #include "stats/csv_table.h"
 
 namespace kickbench::engine {
@@ -27,7 +29,15 @@ std::string ReadFile(const fs::path& path) { return ReadFileOrThrow(path.string(
 
 nlohmann::json SuiteManifest(const Suite& suite, const std::string& robot_sidecar) {
   std::string data;  // every data file's name and bytes, in order
-  for (const fs::path& dir : {fs::path(robot_sidecar).parent_path(), kickstack::DefaultKeyframeKickPath().parent_path()}) {
+  std::vector<fs::path> dirs = {fs::path(robot_sidecar).parent_path(), kickstack::DefaultKeyframeKickPath().parent_path()};
+  std::vector<fs::path> variant_files;
+  for (const SuiteCondition& c : suite.conditions) {
+    if (!c.condition.robot_sidecar.empty()) dirs.push_back(fs::path(c.condition.robot_sidecar).parent_path());
+    if (!c.condition.keyframe_file.empty()) variant_files.push_back(c.condition.keyframe_file);
+  }
+  std::sort(dirs.begin() + 2, dirs.end());
+  dirs.erase(std::unique(dirs.begin() + 2, dirs.end()), dirs.end());
+  for (const fs::path& dir : dirs) {
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(dir)) {
       if (e.is_regular_file()) files.push_back(e.path());
@@ -35,6 +45,7 @@ nlohmann::json SuiteManifest(const Suite& suite, const std::string& robot_sideca
     std::sort(files.begin(), files.end());
     for (const fs::path& f : files) data += f.filename().string() + '\0' + ReadFile(f);
   }
+  for (const fs::path& f : variant_files) data += f.string() + '\0' + ReadFile(f);
   return {{"suite_hash", suite.hash},
           {"binary_hash", ContentHash(ReadFile("/proc/self/exe"))},
           {"data_hash", ContentHash(data)},
@@ -46,6 +57,25 @@ SuiteRunResult RunSuite(const Suite& suite, const robot_model::RobotModel& model
   const auto emit = [&](SuiteRunEvent e) {
     if (events) events(e);
   };
+  // Every robot and kick engine the conditions use, before anything is written (a file that
+  // does not load is an input error of this run).
+  std::map<std::string, std::unique_ptr<robot_model::RobotModel>> robots;  // by sidecar
+  std::map<const robot_model::RobotModel*, std::unique_ptr<KickSetup>> setups;
+  setups[&model] = std::make_unique<KickSetup>(model);
+  const auto model_of = [&](const KickCondition& c) -> const robot_model::RobotModel& {
+    return c.robot_sidecar.empty() ? model : *robots.at(c.robot_sidecar);
+  };
+  for (const SuiteCondition& sc : suite.conditions) {
+    const KickCondition& c = sc.condition;
+    if (!c.robot_sidecar.empty() && !robots.count(c.robot_sidecar)) {
+      robot_model::RobotModel loaded = robot_model::LoadRobotModel(c.robot_sidecar);
+      robots[c.robot_sidecar] = std::make_unique<robot_model::RobotModel>(
+          suite.mirror_symmetric_robot ? robot_model::MirrorSymmetricModel(loaded) : loaded);
+      setups[robots[c.robot_sidecar].get()] = std::make_unique<KickSetup>(*robots[c.robot_sidecar]);
+    }
+    setups.at(&model_of(c))->Resources(c);  // loads the key-frame file, builds the engine
+  }
+
   fs::path out = fs::path(o.out.empty() ? "results/" + suite.name : o.out).lexically_normal();
   if (out.filename().empty()) out = out.parent_path();
   const fs::path staging = out.parent_path() / ("." + out.filename().string() + ".partial");
@@ -72,7 +102,6 @@ SuiteRunResult RunSuite(const Suite& suite, const robot_model::RobotModel& model
   fs::create_directories(staging);
   if (!fs::exists(staging / kManifest)) WriteFileAtomically((staging / kManifest).string(), manifest.dump(2) + "\n");
 
-  const KickSetup setup(model);
   nlohmann::json context = ContextBlock(o.threads, suite.seed);
   context["suite"] = {{"name", suite.name}, {"path", suite.path}, {"hash", suite.hash}, {"trials", suite.trials}};
   context["robot"] = model.name();
@@ -104,9 +133,11 @@ SuiteRunResult RunSuite(const Suite& suite, const robot_model::RobotModel& model
       e.condition_s = e.elapsed_s - t0;
       emit(e);
     };
-    const auto outcomes = RunCondition(model, setup, c.condition, suite.trials, suite.seed, executor, progress);
+    const robot_model::RobotModel& m = model_of(c.condition);
+    const KickSetup& setup = *setups.at(&m);
+    const auto outcomes = RunCondition(m, setup, c.condition, suite.trials, suite.seed, executor, progress);
     WriteConditionResults(dir.string(), c.condition, outcomes, context);
-    if (c.trace) WriteKickTrace(model, setup, c.condition, setup.Spec(c.condition, suite.seed, 0), dir.string());
+    if (c.trace) WriteKickTrace(m, setup, c.condition, setup.Spec(c.condition, suite.seed, 0), dir.string());
     WriteFileAtomically((dir / kDoneMarker).string(), "");
     ++result.run;
     SuiteRunEvent e;

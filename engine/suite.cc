@@ -4,14 +4,19 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
 
 #include "engine/files.h"
+#include "engine/world_settings.h"
+#include "kickstack/kick_engine.h"
 #include "robot_model/toml_reader.h"
 
 namespace kickbench::engine {
@@ -56,10 +61,61 @@ struct Settings {
   std::map<std::string, harness::Distribution> distributions;  // by suite key
   std::optional<double> worn_joint_probability;
   std::optional<bool> sensor_noise;
+  std::map<std::string, std::variant<double, int, bool>> engine;  // by parameter name
+  std::optional<std::string> keyframe_file;  // resolved against the suite's directory
+  std::optional<std::string> robot;          // sidecar, resolved likewise
+  // [world]: each key as WorldSettings names it.
+  std::optional<std::string> actuation, solver, ball_contact;
+  std::optional<double> ball_contact_stiffness_N_m, physics_step_ms;
+  std::optional<int> solver_iterations;
 };
 
-const std::set<std::string> kSettingKeys = {"kick", "leg", "ball_offset_mm", "speed_fraction", "trace",
-                                            "perturbations"};
+const std::set<std::string> kSettingKeys = {"kick",  "leg",   "ball_offset_mm", "speed_fraction", "trace",
+                                            "perturbations", "engine", "world", "keyframe_file", "robot"};
+
+// A path in a suite, relative to the suite file's directory; it must be a readable file.
+std::string SuitePath(const TomlTableReader& t, const std::string& key, const std::string& source) {
+  const std::string value = t.String(key);
+  std::filesystem::path path(value);
+  if (path.is_relative()) path = std::filesystem::path(source).parent_path() / path;
+  if (!std::filesystem::is_regular_file(path)) t.Fail(key, "a readable file (relative to the suite's directory)");
+  return path.lexically_normal().string();
+}
+
+void ReadEngine(const TomlTableReader& e, Settings* s) {
+  std::set<std::string> names;
+  for (const kickstack::KickEngineParamField& f : kickstack::KickEngineParamFields()) {
+    names.insert(f.name);
+    if (!e.Has(f.name)) continue;
+    if (std::holds_alternative<bool kickstack::KickEngineParams::*>(f.field)) {
+      s->engine[f.name] = e.Boolean(f.name);
+    } else if (std::holds_alternative<int kickstack::KickEngineParams::*>(f.field)) {
+      s->engine[f.name] = static_cast<int>(e.Integer(f.name, 0, 1000));
+    } else {
+      s->engine[f.name] = e.NumberInRange(f.name, -1e6, 1e6);
+    }
+  }
+  e.RejectUnknown(names);
+}
+
+void ReadWorld(const TomlTableReader& w, Settings* s) {
+  w.RejectUnknown({"actuation", "solver", "ball_contact", "ball_contact_stiffness_N_m", "solver_iterations",
+                   "physics_step_ms"});
+  if (w.Has("actuation")) s->actuation = w.Choice("actuation", {"dc_motor", "motor_constraint"});
+  if (w.Has("solver")) s->solver = w.Choice("solver", {"pgs", "dantzig"});
+  if (w.Has("ball_contact")) s->ball_contact = w.Choice("ball_contact", {"impulse", "bullet"});
+  if (w.Has("ball_contact_stiffness_N_m")) {
+    s->ball_contact_stiffness_N_m = w.NumberInRange("ball_contact_stiffness_N_m", 0, 1e9);
+  }
+  if (w.Has("solver_iterations")) s->solver_iterations = static_cast<int>(w.Integer("solver_iterations", 1, 10000));
+  if (w.Has("physics_step_ms")) {
+    const double step = w.NumberInRange("physics_step_ms", 0.01, 10);
+    if (std::abs(10.0 / step - std::round(10.0 / step)) > 1e-9) {
+      w.Fail("physics_step_ms", "a step in [0.01, 10] ms dividing the 10 ms control period");
+    }
+    s->physics_step_ms = step;
+  }
+}
 
 // The distribution-valued perturbations: suite key, conversion to SI, and the field of
 // harness::Perturbations. Written as the built-in defaults are (0.005 m, 0.5 * M_PI / 180
@@ -82,8 +138,12 @@ const std::vector<DistributionKey>& DistributionKeys() {
   return keys;
 }
 
-Settings ReadSettings(const TomlTableReader& t) {
+Settings ReadSettings(const TomlTableReader& t, const std::string& source) {
   Settings s;
+  if (t.Has("engine")) ReadEngine(t.Table("engine"), &s);
+  if (t.Has("world")) ReadWorld(t.Table("world"), &s);
+  if (t.Has("keyframe_file")) s.keyframe_file = SuitePath(t, "keyframe_file", source);
+  if (t.Has("robot")) s.robot = SuitePath(t, "robot", source);
   if (t.Has("kick")) s.kick = ParseKickType(t.Dotted("kick"), t.Choice("kick", {"keyframe", "dmp"}));
   if (t.Has("leg")) s.leg = ParseLeg(t.Dotted("leg"), t.Choice("leg", {"left", "right"}));
   if (t.Has("ball_offset_mm")) {
@@ -113,6 +173,31 @@ Settings ReadSettings(const TomlTableReader& t) {
 template <typename T>
 T Pick(const std::optional<T>& own, const std::optional<T>& fallback, const T& builtin) {
   return own ? *own : fallback ? *fallback : builtin;
+}
+
+kickstack::KickEngineParams ResolveEngine(const Settings& own, const Settings& defaults) {
+  kickstack::KickEngineParams p;
+  std::map<std::string, std::variant<double, int, bool>> values = defaults.engine;
+  for (const auto& [name, v] : own.engine) values[name] = v;
+  for (const kickstack::KickEngineParamField& f : kickstack::KickEngineParamFields()) {
+    const auto it = values.find(f.name);
+    if (it == values.end()) continue;
+    std::visit([&](auto member) { p.*member = std::get<std::remove_reference_t<decltype(p.*member)>>(it->second); },
+               f.field);
+  }
+  return p;
+}
+
+harness::WorldConfig ResolveWorldSettings(const Settings& own, const Settings& defaults) {
+  WorldSettings w;
+  w.actuation = Pick(own.actuation, defaults.actuation, w.actuation);
+  w.solver = Pick(own.solver, defaults.solver, w.solver);
+  w.ball_contact = Pick(own.ball_contact, defaults.ball_contact, w.ball_contact);
+  w.ball_contact_stiffness_N_m = Pick(own.ball_contact_stiffness_N_m, defaults.ball_contact_stiffness_N_m,
+                                      w.ball_contact_stiffness_N_m);
+  w.solver_iterations = Pick(own.solver_iterations, defaults.solver_iterations, w.solver_iterations);
+  w.physics_step_ms = Pick(own.physics_step_ms, defaults.physics_step_ms, w.physics_step_ms);
+  return ResolveWorld(w, [](const std::string& key) { return "world." + key; });  // checked when read
 }
 
 harness::Perturbations ResolvePerturbations(const Settings& own, const Settings& defaults) {
@@ -179,7 +264,7 @@ Suite ParseSuite(const std::string& text, const std::string& source) {
   if (top.Has("defaults")) {
     const TomlTableReader d = top.Table("defaults");
     d.RejectUnknown(kSettingKeys);
-    defaults = ReadSettings(d);
+    defaults = ReadSettings(d, source);
   }
 
   std::set<std::string> names;
@@ -192,7 +277,7 @@ Suite ParseSuite(const std::string& text, const std::string& source) {
     CheckName(c, "name", sc.condition.name);
     if (!names.insert(sc.condition.name).second) c.Fail("name", "a name not used by another condition");
     sc.label = c.Has("label") ? c.String("label") : sc.condition.name;
-    const Settings own = ReadSettings(c);
+    const Settings own = ReadSettings(c, source);
     if (!own.kick && !defaults.kick) c.Fail("kick", "\"keyframe\" or \"dmp\" (here or in [defaults])");
     if (!own.leg && !defaults.leg) c.Fail("leg", "\"left\" or \"right\" (here or in [defaults])");
     sc.condition.kick = Pick(own.kick, defaults.kick, kickstack::KickType::kDmp);
@@ -200,6 +285,10 @@ Suite ParseSuite(const std::string& text, const std::string& source) {
     sc.condition.ball_offset = Pick(own.ball_offset, defaults.ball_offset, Eigen::Vector2d::Zero().eval());
     sc.condition.speed_fraction = Pick(own.speed_fraction, defaults.speed_fraction, 1.0);
     sc.condition.perturbations = ResolvePerturbations(own, defaults);
+    sc.condition.engine = ResolveEngine(own, defaults);
+    sc.condition.world = ResolveWorldSettings(own, defaults);
+    sc.condition.keyframe_file = Pick(own.keyframe_file, defaults.keyframe_file, std::string());
+    sc.condition.robot_sidecar = Pick(own.robot, defaults.robot, std::string());
     sc.trace = Pick(own.trace, defaults.trace, false);
     if (c.Has("reference")) sc.reference = ReadReference(c.Table("reference"));
     if (c.Has("mirror_of")) {

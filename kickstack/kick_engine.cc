@@ -73,6 +73,34 @@ Eigen::VectorXd PacedStep(const robot_model::RobotModel& model, const Eigen::Vec
 
 const char* KickTypeName(KickType type) { return type == KickType::kDmp ? "dmp" : "keyframe"; }
 
+const std::vector<KickEngineParamField>& KickEngineParamFields() {
+  using P = KickEngineParams;
+  static const std::vector<KickEngineParamField> fields = {
+      {"settle_duration_s", &P::settle_duration_s},
+      {"weight_shift_duration_s", &P::weight_shift_duration_s},
+      {"gate_tolerance_m", &P::gate_tolerance_m},
+      {"gate_timeout_s", &P::gate_timeout_s},
+      {"extra_kick_cycles", &P::extra_kick_cycles},
+      {"back_swing_duration_s", &P::back_swing_duration_s},
+      {"back_swing_height_m", &P::back_swing_height_m},
+      {"lower_duration_s", &P::lower_duration_s},
+      {"return_duration_s", &P::return_duration_s},
+      {"return_tolerance_m", &P::return_tolerance_m},
+      {"return_timeout_s", &P::return_timeout_s},
+      {"com_blend", &P::com_blend},
+      {"com_lowering_m", &P::com_lowering_m},
+      {"observer_measurement_noise_scale", &P::observer_measurement_noise_scale},
+      {"zmp_feedback", &P::zmp_feedback},
+      {"dmp_imitates_weight_shift", &P::dmp_imitates_weight_shift},
+      {"kick_soft_knee_rad", &P::kick_soft_knee_rad},
+      {"foot_length_m", &P::foot_length_m},
+      {"toe_centre_y_m", &P::toe_centre_y_m},
+      {"ball_radius_m", &P::ball_radius_m},
+      {"sole_flat_gain", &P::sole_flat_gain},
+      {"swing_speed_fraction", &P::swing_speed_fraction}};
+  return fields;
+}
+
 std::shared_ptr<const KickEngineResources> KickEngineResources::Create(
     const robot_model::RobotModel& model, const KeyframeKick& keyframe, KickEngineParams params) {
   auto r = std::make_shared<KickEngineResources>();

@@ -43,6 +43,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <Eigen/Core>
@@ -144,6 +145,15 @@ struct KickEngineParams {
 
   bool operator==(const KickEngineParams&) const = default;
 };
+
+// The kick engine's parameters by name, for variants as data (a suite's [conditions.engine]
+// table, docs/suites.md): every number and switch of KickEngineParams except the ZMP target (a
+// vector). The names are the members' (units in the names).
+struct KickEngineParamField {
+  const char* name;
+  std::variant<double KickEngineParams::*, int KickEngineParams::*, bool KickEngineParams::*> field;
+};
+const std::vector<KickEngineParamField>& KickEngineParamFields();
 
 // Hip-ankle distance of a leg with the knee bent by `knee_rad` (law of cosines), m.
 double LegReach(const robot_model::LegGeometry& leg, double knee_rad);

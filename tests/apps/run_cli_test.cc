@@ -88,6 +88,14 @@ TEST_F(RunCliTest, RejectsBadSuitesWithOneLineAndWritesNothing) {
       {std::string(kSuiteHead) + "[[conditions]]\nname = \"a\"\nkick = \"dmp\"\n",
        {"key 'conditions[0].leg'", "expected \"left\" or \"right\"", "got nothing (missing)"}},
       {std::string(kSuiteHead), {"missing key 'conditions'"}},
+      {std::string(kSuiteHead) + condition + "[conditions.engine]\nswing_pace = 1.2\n",
+       {"unknown key 'conditions[0].engine.swing_pace'", "expected one of back_swing_duration_s", "swing_speed_fraction"}},
+      {std::string(kSuiteHead) + condition + "[conditions.engine]\nzmp_feedback = 1\n",
+       {"key 'conditions[0].engine.zmp_feedback'", "expected true or false", "got integer 1"}},
+      {std::string(kSuiteHead) + condition + "[conditions.world]\nphysics_step_ms = 0.3\n",
+       {"key 'conditions[0].world.physics_step_ms'", "dividing the 10 ms control period"}},
+      {std::string(kSuiteHead) + condition + "keyframe_file = \"no_such_kick.toml\"\n",
+       {"key 'conditions[0].keyframe_file'", "expected a readable file"}},
   };
   for (size_t i = 0; i < cases.size(); ++i) {
     const std::string suite = Write("bad" + std::to_string(i) + ".toml", cases[i].text);
@@ -106,6 +114,9 @@ TEST_F(RunCliTest, ThePapersSuitesAreValid) {
     EXPECT_THAT(r.out, HasSubstr(std::string("suite ") + name));
     EXPECT_THAT(r.out, HasSubstr("30 kicks per condition, seed 1"));
   }
+  const RunResult v = Run("run " KICKBENCH_SOURCE_DIR "/experiments/variants.toml --dry-run");
+  EXPECT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_THAT(v.out, HasSubstr("\"engine\":{\"swing_speed_fraction\":1.25}"));
   const RunResult r = Run("run " KICKBENCH_SOURCE_DIR "/experiments/symmetry.toml --dry-run");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("on the mirror-symmetric robot"));
@@ -117,7 +128,9 @@ TEST_F(RunCliTest, KickRejectsBadWorldOptions) {
   for (const std::string& option : {std::string("--physics-step-ms 0.3"), std::string("--physics-step-ms 0"),
                                     std::string("--solver-iterations 0"), std::string("--actuation servo"),
                                     std::string("--solver lemke"), std::string("--ball-contact soft"),
-                                    std::string("--threads 65537"), std::string("--threads -1")}) {
+                                    std::string("--threads 65537"), std::string("--threads -1"),
+                                    std::string("--engine swing_pace=1"), std::string("--engine zmp_feedback=2"),
+                                    std::string("--keyframe-file /no/such/kick.toml")}) {
     const fs::path out = dir_ / "bad_world";
     const RunResult r = Run("kick --trials 1 " + option + " --out '" + out.string() + "'");
     EXPECT_EQ(r.exit_code, 2) << option;
