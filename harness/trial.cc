@@ -1,6 +1,7 @@
 #include "harness/trial.h"
 
 #include <algorithm>
+#include <charconv>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -268,19 +269,29 @@ std::string TrialsCsvHeader() {
 }
 
 std::string TrialCsvRow(const TrialOutcome& o) {
-  char buf[1024];
-  std::snprintf(buf, sizeof buf,
-                "%s,%d,%llu,%s,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.3f,%s,%.4f,%.6f,%.3f,%.3f,"
-                "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f\n",
-                o.condition.c_str(), o.index, static_cast<unsigned long long>(o.seed),
-                o.status.c_str(), o.fell ? 1 : 0, o.p_WBallStart.x(), o.p_WBallStart.y(),
-                o.p_WBallRest.x(), o.p_WBallRest.y(), o.distance, o.angle * 180.0 / M_PI,
-                o.contact_time, o.contact_link.empty() ? "none" : o.contact_link.c_str(),
-                o.contact_link_speed, o.max_zmp_excursion, o.motion_end_time, o.sim_time, o.v_WImpactPoint.x(),
-                o.v_WImpactPoint.y(), o.v_WImpactPoint.z(), o.separation_time, o.v_WBallLaunch.x(),
-                o.v_WBallLaunch.y(), o.v_WBallLaunch.z(), o.w_WBallLaunch.x(), o.w_WBallLaunch.y(),
-                o.w_WBallLaunch.z());
-  return buf;
+  // Numbers as the shortest text that reads back as the same double (std::to_chars), so that
+  // the file holds the outcome exactly.
+  std::string row;
+  const auto number = [&](double v) {
+    char buf[32];
+    const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+    row += ',';
+    row.append(buf, end);
+  };
+  row += o.condition + "," + std::to_string(o.index) + "," + std::to_string(o.seed) + "," + o.status + "," +
+         (o.fell ? "1" : "0");
+  for (double v : {o.p_WBallStart.x(), o.p_WBallStart.y(), o.p_WBallRest.x(), o.p_WBallRest.y(), o.distance,
+                   o.angle * 180.0 / M_PI, o.contact_time}) {
+    number(v);
+  }
+  row += "," + (o.contact_link.empty() ? std::string("none") : o.contact_link);
+  for (double v : {o.contact_link_speed, o.max_zmp_excursion, o.motion_end_time, o.sim_time, o.v_WImpactPoint.x(),
+                   o.v_WImpactPoint.y(), o.v_WImpactPoint.z(), o.separation_time, o.v_WBallLaunch.x(),
+                   o.v_WBallLaunch.y(), o.v_WBallLaunch.z(), o.w_WBallLaunch.x(), o.w_WBallLaunch.y(),
+                   o.w_WBallLaunch.z()}) {
+    number(v);
+  }
+  return row + "\n";
 }
 
 }  // namespace kickbench::harness

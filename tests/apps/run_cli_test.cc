@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stats/csv_table.h"
+#include "stats/welch.h"
 #include "tests/apps/cli_test_util.h"
 
 extern char** environ;
@@ -219,7 +221,17 @@ TEST_F(RunCliTest, InterruptedRunResumesToIdenticalResults) {
   EXPECT_EQ(summary["conditions"].size(), 2u);
   EXPECT_EQ(summary["context"]["suite"]["name"], "small");
   ASSERT_EQ(summary["comparisons"].size(), 1u);
-  EXPECT_GE(summary["comparisons"][0]["p_value"].get<double>(), 0.0);
+  // The comparison is the one-sided Welch test of the two conditions' distances in trials.csv.
+  const stats::CsvTable trials = stats::CsvTable::Parse(ReadAll(whole / "trials.csv"), "trials.csv");
+  const Eigen::VectorXd d = trials.NumericColumn("distance_m");
+  const int condition = trials.ColumnIndex("condition");
+  std::vector<double> d_first, d_second;
+  for (int i = 0; i < d.size(); ++i) (trials.Cell(i, condition) == "first" ? d_first : d_second).push_back(d[i]);
+  const stats::WelchResult w = stats::WelchTTest(Eigen::Map<Eigen::VectorXd>(d_second.data(), d_second.size()),
+                                                 Eigen::Map<Eigen::VectorXd>(d_first.data(), d_first.size()),
+                                                 stats::Alternative::kLess);
+  EXPECT_NEAR(summary["comparisons"][0]["t"].get<double>(), w.t, 1e-4 * std::abs(w.t) + 1e-6);
+  EXPECT_NEAR(summary["comparisons"][0]["p_value"].get<double>(), w.p_value, 1e-4 * w.p_value + 1e-12);
 }
 
 // Left-overs of a run of another suite (or binary) are discarded, not mixed in.

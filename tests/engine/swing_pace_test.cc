@@ -1,8 +1,8 @@
-// The servo-paced swing of the DMP kick (KickEngineParams::swing_speed_fraction), closed loop:
-// the kick that fell without it (trial 13 of the full-speed condition with suite seed 2, the
-// built-in perturbations: its fast hip servo follows the wind-up deep, the unpaced forward
-// swing then drives the toe into the floor behind the ball) stays up with it, and no kick-leg
-// joint is commanded faster than the allowed fraction of its servo speed.
+// The servo-paced swing of the DMP kick (KickEngineParams::swing_speed_fraction), closed loop,
+// over a set of perturbed full-speed kicks: paced, no kick-leg joint is ever commanded faster
+// than the allowed fraction of its servo speed; unpaced, the swing asks for far more. (The
+// first wave pinned one chaotic trial's fall instead: trial 13 of suite seed 2, whose unpaced
+// swing drove the toe into the floor; falls are judged over 300 kicks in the suites.)
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -23,7 +23,7 @@ struct SwingRun {
   double worst_speed_ratio = 0.0;  // largest kick-leg |command step| / (limit dt) in the swing
 };
 
-SwingRun RunFullSpeedSeed2Trial13(double swing_speed_fraction) {
+SwingRun RunFullSpeedSeed2(int trial, double swing_speed_fraction) {
   const robot_model::RobotModel& model = DefaultModel();
   engine::KickCondition c;  // as `kickbench kick --kick dmp --leg left --name full_speed --seed 2` builds it
   c.name = "full_speed";
@@ -31,7 +31,7 @@ SwingRun RunFullSpeedSeed2Trial13(double swing_speed_fraction) {
   c.leg = robot_model::Side::kLeft;
   c.engine.swing_speed_fraction = swing_speed_fraction;
   const engine::KickSetup setup(model);
-  const TrialSpec spec = setup.Spec(c, 2, 13);
+  const TrialSpec spec = setup.Spec(c, 2, trial);
   const ControllerFactory factory = setup.Factory(c);
   const robot_model::LegGeometry leg = robot_model::GetLegGeometry(model, robot_model::Side::kLeft);
   const double dt = model.actuation().control_period;
@@ -60,18 +60,18 @@ SwingRun RunFullSpeedSeed2Trial13(double swing_speed_fraction) {
   return run;
 }
 
-// The pacing acts on a full-speed kick: unpaced, a kick-leg step asks for more than twice the
-// servo speed; paced, no step exceeds the fraction and the kick stands. (The first wave pinned
-// this trial's unpaced fall; that trajectory is chaotic and changed with the servo model.)
-TEST(SwingPace, PacedStepsNeverExceedTheFractionAndTheKickStands) {
-  const SwingRun unpaced = RunFullSpeedSeed2Trial13(0.0);
-  const SwingRun paced = RunFullSpeedSeed2Trial13(kickstack::KickEngineParams{}.swing_speed_fraction);
-  std::printf("unpaced: %s fell %d, fastest step %.2f x servo speed; paced: %s fell %d, %.2f x\n",
-              unpaced.outcome.status.c_str(), unpaced.outcome.fell, unpaced.worst_speed_ratio,
-              paced.outcome.status.c_str(), paced.outcome.fell, paced.worst_speed_ratio);
-  EXPECT_GT(unpaced.worst_speed_ratio, 2.0);
-  EXPECT_FALSE(paced.outcome.fell);
-  EXPECT_LE(paced.worst_speed_ratio, kickstack::KickEngineParams{}.swing_speed_fraction + 1e-9);
+TEST(SwingPace, PacedStepsNeverExceedTheFractionWhereUnpacedOnesDo) {
+  const double fraction = kickstack::KickEngineParams{}.swing_speed_fraction;
+  for (const int trial : {0, 1, 2, 13}) {
+    const SwingRun unpaced = RunFullSpeedSeed2(trial, 0.0);
+    const SwingRun paced = RunFullSpeedSeed2(trial, fraction);
+    std::printf("trial %d: unpaced %s, fastest step %.2f x servo speed; paced %s, %.2f x\n", trial,
+                unpaced.outcome.status.c_str(), unpaced.worst_speed_ratio, paced.outcome.status.c_str(),
+                paced.worst_speed_ratio);
+    EXPECT_GT(unpaced.worst_speed_ratio, 2.0) << "trial " << trial;
+    EXPECT_LE(paced.worst_speed_ratio, fraction + 1e-9) << "trial " << trial;
+    EXPECT_GT(paced.worst_speed_ratio, 0.5 * fraction) << "trial " << trial << ": the pace should bind";
+  }
 }
 
 }  // namespace

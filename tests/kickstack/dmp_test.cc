@@ -209,6 +209,14 @@ TEST(DmpTest, ImitatesTheReferenceKick) {
                 " least squares on the 10 ms samples: RMS %.3f mm, end %.3f mm, %.2f %%\n",
                 l.rms_m * 1e3, l.end_position_m * 1e3, l.end_velocity_relative * 100,
                 c.rms_m * 1e3, c.end_position_m * 1e3, c.end_velocity_relative * 100);
+    // Why the default is the default (docs/dmp.md): least squares on the finely resampled
+    // demonstration fits better than the released LWR and than least squares on the 10 ms
+    // samples, in the path and at the end (measured: 0.12 against 1.96 and 0.83 mm RMS at 35
+    // kernels, 0.011 against 0.27 and 0.92 mm at 100).
+    EXPECT_LT(r.rms_m, 0.5 * l.rms_m);
+    EXPECT_LT(r.rms_m, 0.5 * c.rms_m);
+    EXPECT_LT(r.end_position_m, l.end_position_m);
+    EXPECT_LT(r.end_position_m, c.end_position_m);
   }
 }
 
