@@ -45,6 +45,7 @@ struct KickOptions {
   std::string name;  // condition name (seeds); default <kick>_<leg>
   std::vector<std::string> engine;  // NAME=VALUE kick-engine parameters
   std::string keyframe_file;
+  std::string motor_model_file;
   std::string actuation = "dc_motor";
   std::string solver = "pgs";
   double ball_contact_stiffness = 0.0;
@@ -78,6 +79,10 @@ int RunKick(const KickOptions& o) {
   if (!o.keyframe_file.empty()) {
     ReadFileOrThrow(o.keyframe_file, "option --keyframe-file:");
     condition.keyframe_file = o.keyframe_file;
+  }
+  if (!o.motor_model_file.empty()) {
+    ReadFileOrThrow(o.motor_model_file, "option --motor-model:");
+    condition.motor_model_file = o.motor_model_file;
   }
   engine::WorldSettings world;
   world.actuation = o.actuation;
@@ -165,6 +170,8 @@ void RegisterKickCommand(CLI::App& app, CommandRegistry& registry) {
                    "A kick-engine parameter NAME=VALUE (repeatable; names: docs/suites.md, e.g. swing_speed_fraction=1.25)");
   kick->add_option("--keyframe-file", o->keyframe_file,
                    "Another key-frame kick file (TOML, kickstack/data/keyframe_kick.toml's format; the DMP imitates it too)");
+  kick->add_option("--motor-model", o->motor_model_file,
+                   "The ZMP estimator's PT2 motor model from this file ([pt2.<joint>] tables, e.g. from `kickbench motor fit --out`)");
   kick->add_option("--name", o->name,
                    "Condition name, which the trial seeds derive from (default <kick>_<leg>; a suite "
                    "condition's name replays its trials)");

@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "kickstack/keyframe_kick.h"
+#include "robot_model/pt2_parameters_io.h"
 
 namespace kickbench::engine {
 
@@ -69,9 +70,17 @@ KickSetup::KickSetup(const robot_model::RobotModel& model)
           model, kickstack::LoadKeyframeKick(kickstack::DefaultKeyframeKickPath()))) {}
 
 std::shared_ptr<const kickstack::KickEngineResources> KickSetup::Resources(const KickCondition& c) const {
-  if (c.keyframe_file.empty() && c.engine == kickstack::KickEngineParams{}) return resources_;
+  if (c.keyframe_file.empty() && c.motor_model_file.empty() && c.engine == kickstack::KickEngineParams{}) {
+    return resources_;
+  }
   const std::string file = c.keyframe_file.empty() ? kickstack::DefaultKeyframeKickPath().string() : c.keyframe_file;
-  return kickstack::KickEngineResources::Create(model_, kickstack::LoadKeyframeKick(file), c.engine);
+  kickstack::ZmpEstimatorParams estimator = kickstack::SimulatedRobotZmpEstimatorParams(model_);
+  if (!c.motor_model_file.empty()) {
+    const robot_model::Pt2ParameterSet set = robot_model::ReadPt2Toml(c.motor_model_file);
+    estimator.motor = robot_model::ToLegPt2Parameters(set, c.motor_model_file);
+    estimator.discretisation = set.discretisation;
+  }
+  return kickstack::KickEngineResources::Create(model_, kickstack::LoadKeyframeKick(file), c.engine, &estimator);
 }
 
 namespace {

@@ -29,6 +29,9 @@ struct KickCondition {
   std::string keyframe_file;           // the key-frame kick, which the DMP imitates too
                                        // (empty: kickstack's default file)
   std::string robot_sidecar;           // another robot (empty: the run's robot)
+  // The ZMP estimator's PT2 motor model from a file ([pt2.<joint>] tables, e.g. `kickbench
+  // motor fit --out`; empty: the PT2 model equivalent to the plant's own servos).
+  std::string motor_model_file;
   // The mirror image of another condition's trials (suite key `mirror_of`): the trial seeds
   // of condition `mirror_of`, its perturbations mirrored (harness::TrialSpec::mirrored).
   std::string mirror_of;

@@ -64,6 +64,7 @@ struct Settings {
   std::map<std::string, std::variant<double, int, bool>> engine;  // by parameter name
   std::optional<std::string> keyframe_file;  // resolved against the suite's directory
   std::optional<std::string> robot;          // sidecar, resolved likewise
+  std::optional<std::string> motor_model_file;  // PT2 tables, resolved likewise
   // [world]: each key as WorldSettings names it.
   std::optional<std::string> actuation, solver, ball_contact;
   std::optional<double> ball_contact_stiffness_N_m, physics_step_ms;
@@ -71,7 +72,8 @@ struct Settings {
 };
 
 const std::set<std::string> kSettingKeys = {"kick",  "leg",   "ball_offset_mm", "speed_fraction", "trace",
-                                            "perturbations", "engine", "world", "keyframe_file", "robot"};
+                                            "perturbations", "engine", "world", "keyframe_file", "robot",
+                                            "motor_model_file"};
 
 // A path in a suite, relative to the suite file's directory; it must be a readable file.
 std::string SuitePath(const TomlTableReader& t, const std::string& key, const std::string& source) {
@@ -144,6 +146,7 @@ Settings ReadSettings(const TomlTableReader& t, const std::string& source) {
   if (t.Has("world")) ReadWorld(t.Table("world"), &s);
   if (t.Has("keyframe_file")) s.keyframe_file = SuitePath(t, "keyframe_file", source);
   if (t.Has("robot")) s.robot = SuitePath(t, "robot", source);
+  if (t.Has("motor_model_file")) s.motor_model_file = SuitePath(t, "motor_model_file", source);
   if (t.Has("kick")) s.kick = ParseKickType(t.Dotted("kick"), t.Choice("kick", {"keyframe", "dmp"}));
   if (t.Has("leg")) s.leg = ParseLeg(t.Dotted("leg"), t.Choice("leg", {"left", "right"}));
   if (t.Has("ball_offset_mm")) {
@@ -289,6 +292,7 @@ Suite ParseSuite(const std::string& text, const std::string& source) {
     sc.condition.world = ResolveWorldSettings(own, defaults);
     sc.condition.keyframe_file = Pick(own.keyframe_file, defaults.keyframe_file, std::string());
     sc.condition.robot_sidecar = Pick(own.robot, defaults.robot, std::string());
+    sc.condition.motor_model_file = Pick(own.motor_model_file, defaults.motor_model_file, std::string());
     sc.trace = Pick(own.trace, defaults.trace, false);
     if (c.Has("reference")) sc.reference = ReadReference(c.Table("reference"));
     if (c.Has("mirror_of")) {

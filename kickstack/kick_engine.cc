@@ -102,7 +102,8 @@ const std::vector<KickEngineParamField>& KickEngineParamFields() {
 }
 
 std::shared_ptr<const KickEngineResources> KickEngineResources::Create(
-    const robot_model::RobotModel& model, const KeyframeKick& keyframe, KickEngineParams params) {
+    const robot_model::RobotModel& model, const KeyframeKick& keyframe, KickEngineParams params,
+    const ZmpEstimatorParams* estimator) {
   auto r = std::make_shared<KickEngineResources>();
   r->model = &model;
   r->params = params;
@@ -123,7 +124,7 @@ std::shared_ptr<const KickEngineResources> KickEngineResources::Create(
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(3);
   r->back_swing_dmp = std::make_unique<DmpModel>(back, Eigen::MatrixXd::Zero(20, 3), zero, zero, zero,
                                                  zero, params.back_swing_duration_s);
-  r->estimator = SimulatedRobotZmpEstimatorParams(model);
+  r->estimator = estimator ? *estimator : SimulatedRobotZmpEstimatorParams(model);
   const Eigen::VectorXd q_stand = model.Pose("stand");
   for (Side side : {Side::kLeft, Side::kRight}) {
     const robot_model::LegGeometry& leg = r->balancer->leg(side);

@@ -177,9 +177,13 @@ Eigen::VectorXd PacedStep(const robot_model::RobotModel& model, const Eigen::Vec
 
 // What is shared: the model, the balancer, the preview gains, the learnt DMPs.
 struct KickEngineResources {
+  // `estimator`: the ZMP estimator's parameters (its PT2 motor model, e.g. one identified by
+  // `kickbench motor fit`); null: SimulatedRobotZmpEstimatorParams(model), the PT2 model
+  // equivalent to the plant's own servos.
   static std::shared_ptr<const KickEngineResources> Create(const robot_model::RobotModel& model,
                                                            const KeyframeKick& keyframe,
-                                                           KickEngineParams params = {});
+                                                           KickEngineParams params = {},
+                                                           const ZmpEstimatorParams* estimator = nullptr);
   const robot_model::RobotModel* model = nullptr;
   KickEngineParams params;
   KeyframeKick keyframe;

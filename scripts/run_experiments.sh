@@ -76,6 +76,14 @@ for suite in experiments/*.toml; do
 done
 if "$kb" dmp --help > /dev/null 2>&1; then run_experiment dmp_figures dmp_figures; fi
 if "$kb" motor delay --help > /dev/null 2>&1; then run_experiment motor motor_experiments; fi
+# The kick with the identified motor model: Table 3's DMP left kick whose ZMP estimator uses
+# the PT2 parameters `motor fit` identified on the simulated robot (results/motor), not the
+# PT2 model equivalent to the plant's servos.
+kick_identified_motor() {
+  "$kb" kick --kick dmp --leg left --name dmp_left --trials 30 --seed 1 \
+      --motor-model results/motor/pt2_robot0.toml --out "$out" > "$out/kick.txt"
+}
+if [ -f results/motor/pt2_robot0.toml ]; then run_experiment kick_identified_motor kick_identified_motor; fi
 
 # The overview.
 report=results/.REPORT.md.partial
@@ -152,6 +160,29 @@ report=results/.REPORT.md.partial
     cat results/motor/evaluate_50_iterations/table1.md
     echo
     cat results/motor/evaluate_50_iterations/table2.md
+    echo
+    echo "Tables 1 and 2 here compare a PT2 model with a simulated plant whose servos are PT2-like by"
+    echo "construction (harness/actuator.h): a self-consistency check of the identification, not a"
+    echo "measurement of a real NAO's motors."
+  fi
+  if [ -f results/kick_identified_motor/kick.txt ]; then
+    echo
+    echo "## The kick with the identified motor model"
+    echo
+    echo "Table 3's DMP left kick (seed 1, 30 kicks) with the ZMP estimator's PT2 model taken from"
+    echo "\\`motor fit\\` (results/motor/pt2_robot0.toml) instead of the PT2 model equivalent to the"
+    echo "plant's own servos (results/table3/dmp_left):"
+    echo
+    echo '```'
+    echo "identified PT2 model:"
+    head -2 results/kick_identified_motor/kick.txt
+    echo '```'
+    echo
+    echo "The plant-equivalent PT2 model (Table 3's row):"
+    echo
+    grep -m1 '^| condition' results/table3/table.md || true
+    grep -m1 '^|---' results/table3/table.md || true
+    grep -m1 '`dmp_left`' results/table3/table.md || true
   fi
 } > "$report"
 mv "$report" results/REPORT.md

@@ -5,10 +5,13 @@
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>
 
+#include <cstdio>
+#include <fstream>
 #include <set>
 #include <stdexcept>
 #include <string>
 
+#include "robot_model/pt2_parameters_io.h"
 #include "tests/robot_model/test_util.h"
 
 namespace kickbench::engine {
@@ -67,6 +70,33 @@ TEST(KickSetup, AConditionsEngineParametersReachItsKickEngine) {
   KickCondition toe = base;
   SetEngineParam("--engine", "toe_centre_y_m=0.0125", &toe.engine);
   EXPECT_NEAR(setup.Spec(toe, 1, 0).p_WBall.y() - setup.Spec(base, 1, 0).p_WBall.y(), 0.01, 1e-12);
+}
+
+// A condition's motor-model file replaces the ZMP estimator's PT2 model (issue 14 item 6: the
+// identified model reaches the kick).
+TEST(KickSetup, AMotorModelFileReachesTheZmpEstimator) {
+  const robot_model::RobotModel& model = robot_model::testing::DefaultModel();
+  const KickSetup setup(model);
+  // The released PT2 parameters (the paper's real-robot fit), written as `motor fit` writes.
+  robot_model::Pt2Discretisation scheme;
+  scheme.substeps = 2;
+  const robot_model::LegPt2Parameters released = robot_model::ReleasedLegPt2Parameters();
+  const std::string path = ::testing::TempDir() + "/pt2_released.toml";
+  {
+    std::ofstream out(path);
+    robot_model::WritePt2Toml(out, robot_model::FromLegPt2Parameters(released, scheme));
+  }
+  KickCondition base;
+  base.name = "base";
+  KickCondition identified = base;
+  identified.motor_model_file = path;
+  const auto plant = setup.Resources(base)->estimator;
+  const auto file = setup.Resources(identified)->estimator;
+  const robot_model::LegJoint j = robot_model::LegJoint::kLKneePitch;
+  EXPECT_EQ(file.motor[j].time_constant_s, released[j].time_constant_s);
+  EXPECT_EQ(file.discretisation.substeps, 2);
+  EXPECT_NE(plant.motor[j].time_constant_s, file.motor[j].time_constant_s);
+  std::remove(path.c_str());
 }
 
 TEST(KickSetup, AMirrorConditionUsesTheOtherConditionsSeeds) {
