@@ -54,6 +54,7 @@
 #include "robot_model/pt2_parameters_io.h"
 #include "robot_model/robot_model.h"
 #include "robot_model/step_response_io.h"
+#include "robot_model/units.h"
 
 namespace kickbench::apps {
 namespace {
@@ -243,7 +244,6 @@ int RunMotorFit(const MotorFitOptions& o) {
 // motor record / delay / evaluate: the experiments on the simulated robot.
 
 namespace hn = kickbench::harness;
-constexpr double kDeg = M_PI / 180.0;
 
 // Options shared by the three simulation commands.
 struct SimulatedRobotOptions {
@@ -490,13 +490,13 @@ int RunMotorDelay(const MotorDelayOptions& o) {
   const std::filesystem::path out(o.out);
   const double dt_ms = 1e3 * result.period_s;
   const double noise_deg =
-      o.sim.no_noise ? 0.0 : (o.encoder_noise_deg >= 0 ? o.encoder_noise_deg : model.encoder().noise_sd / kDeg);
+      o.sim.no_noise ? 0.0 : (o.encoder_noise_deg >= 0 ? o.encoder_noise_deg : model.encoder().noise_sd / kRadPerDeg);
 
   json context = SimContext("kickbench motor delay", o.seed, o.sim);
   context["protocol"] = o.simultaneous ? "all 11 leg motors move in the same cycle"
                                        : "one motor at a time (the paper's protocol)";
   context["encoder_noise_sd_deg"] = noise_deg;
-  context["encoder_resolution_deg"] = model.encoder().resolution() / kDeg;
+  context["encoder_resolution_deg"] = model.encoder().resolution() / kRadPerDeg;
 
   // Histogram, overall and per robot.
   const std::vector<int> histogram = result.Histogram();
@@ -522,9 +522,9 @@ int RunMotorDelay(const MotorDelayOptions& o) {
     csv << CsvComment(context) << "robot,motor,trial,move_deg,delay_ms,first_change_deg\n";
     for (const hn::DelayTrial& t : result.trials) {
       csv << t.robot << "," << hn::kLegMotorNames[t.motor] << "," << t.trial << ","
-          << Format("%.6g", t.move_rad / kDeg) << ","
+          << Format("%.6g", t.move_rad / kRadPerDeg) << ","
           << (t.delay_cycles < 0 ? -1.0 : t.delay_cycles * dt_ms) << ","
-          << Format("%.6g", t.first_change_rad / kDeg) << "\n";
+          << Format("%.6g", t.first_change_rad / kRadPerDeg) << "\n";
     }
     WriteFileAtomically((out / "delay_trials.csv").string(), csv.str());
   }
@@ -582,11 +582,11 @@ int RunMotorDelay(const MotorDelayOptions& o) {
     }
   }
   WriteFileAtomically((out / "delay_40ms_responders.csv").string(), responders_csv.str());
-  const double early_deg = result.MeanEarlyChange(2) / kDeg;
+  const double early_deg = result.MeanEarlyChange(2) / kRadPerDeg;
   md << "\n" << total << " trials (" << o.robots << " robots x " << hn::kNumLegMotors << " leg motors x "
      << o.trials << "), " << context["protocol"].get<std::string>() << "; encoder noise "
      << Format("%.3g", noise_deg) << " deg sd, resolution "
-     << Format("%.4f", model.encoder().resolution() / kDeg) << " deg. Mean |first change| of the "
+     << Format("%.4f", model.encoder().resolution() / kRadPerDeg) << " deg. Mean |first change| of the "
      << "10 and 20 ms responses: "
      << (std::isfinite(early_deg) ? Format("%.4f", early_deg) + " deg" : std::string("- (there are none)"))
      << " (paper: 0.087 deg).\n";
@@ -702,10 +702,10 @@ std::vector<hn::Pt2SchemeCandidate> ParseSchemes(const std::string& value) {
 json TrackingJson(const hn::TrackingError& t) {
   return {{"joint", t.joint},
           {"num_samples", t.num_samples},
-          {"mean_abs_error_deg", Number(t.mean_abs_error_rad / kDeg)},
-          {"variance_deg2", Number(t.variance_rad2 / (kDeg * kDeg))},
-          {"max_abs_error_deg", Number(t.max_abs_error_rad / kDeg)},
-          {"mean_error_deg", Number(t.mean_error_rad / kDeg)}};
+          {"mean_abs_error_deg", Number(t.mean_abs_error_rad / kRadPerDeg)},
+          {"variance_deg2", Number(t.variance_rad2 / (kRadPerDeg * kRadPerDeg))},
+          {"max_abs_error_deg", Number(t.max_abs_error_rad / kRadPerDeg)},
+          {"mean_error_deg", Number(t.mean_error_rad / kRadPerDeg)}};
 }
 
 int RunMotorEvaluate(const MotorEvaluateOptions& o) {
@@ -764,7 +764,7 @@ int RunMotorEvaluate(const MotorEvaluateOptions& o) {
     std::map<std::string, std::vector<std::string>> comments;
     for (const robot_model::Pt2Fit& f : result.fits) {
       comments[f.joint].push_back(std::to_string(f.num_responses) + " step responses, rms residual " +
-                                  Format("%.4g", f.rms_residual_rad / kDeg) + " deg");
+                                  Format("%.4g", f.rms_residual_rad / kRadPerDeg) + " deg");
       for (const std::string& w : f.warnings) comments[f.joint].push_back("warning: " + w);
     }
     std::vector<std::string> lines = ContextLines(context);
@@ -817,14 +817,14 @@ int RunMotorEvaluate(const MotorEvaluateOptions& o) {
       if (r.step_id % 2 != 0) continue;  // the steps away from the rest pose
       for (size_t k = 0; k < r.t_s.size(); ++k) {
         steps.x.push_back(r.t_s[k]);
-        steps.y.push_back((r.command_rad[k] - rest) / kDeg);
+        steps.y.push_back((r.command_rad[k] - rest) / kRadPerDeg);
         measured.x.push_back(r.t_s[k]);
-        measured.y.push_back((r.measured_rad[k] - rest) / kDeg);
+        measured.y.push_back((r.measured_rad[k] - rest) / kRadPerDeg);
       }
       const std::vector<double> m = robot_model::Pt2ModelResponse(result.parameters.joints[figure_joint], r, fo, fitted_rest);
       for (size_t i = 0; i < m.size(); ++i) {
         model_series.x.push_back(r.t_s[i + d]);
-        model_series.y.push_back((m[i] - rest) / kDeg);
+        model_series.y.push_back((m[i] - rest) / kRadPerDeg);
       }
       for (auto* s : {&steps, &measured, &model_series}) {
         s->x.push_back(nan);
@@ -861,11 +861,11 @@ int RunMotorEvaluate(const MotorEvaluateOptions& o) {
       const double t = rec.t_s[i];
       if (t < 1.0 || t > 3.0) continue;
       cmd.x.push_back(t);
-      cmd.y.push_back(rec.command_rad[i] / kDeg);
+      cmd.y.push_back(rec.command_rad[i] / kRadPerDeg);
       meas.x.push_back(t);
-      meas.y.push_back(rec.measured_rad[i + d] / kDeg);
+      meas.y.push_back(rec.measured_rad[i + d] / kRadPerDeg);
       pred.x.push_back(t);
-      pred.y.push_back(m[i] / kDeg);
+      pred.y.push_back(m[i] / kRadPerDeg);
     }
     f.series = {std::move(cmd), std::move(meas), std::move(pred)};
     figures["fig2b"] = WriteFigureFiles(f, out / ("fig2b_walk_" + rec.joint), o.json);
@@ -903,7 +903,7 @@ int RunMotorEvaluate(const MotorEvaluateOptions& o) {
     const hn::Pt2SchemeResult& s = result.schemes[c];
     schemes.push_back({{"substeps", s.scheme.substeps},
                        {"skip_samples", s.scheme.skip_samples},
-                       {"step_fit_rms_deg", s.rms_residual_rad / kDeg},
+                       {"step_fit_rms_deg", s.rms_residual_rad / kRadPerDeg},
                        {"walk_fit_robot", TrackingJson(s.walk_fit_robot)},
                        {"chosen", static_cast<int>(c) == result.chosen_scheme},
                        {"fit_time_s", s.fit_time_s}});
@@ -919,7 +919,7 @@ int RunMotorEvaluate(const MotorEvaluateOptions& o) {
                     {"damping_sd", Number(f.standard_error.damping)},
                     {"max_velocity_rad_s", f.parameters.max_velocity_rad_s},
                     {"max_velocity_rad_s_sd", Number(f.standard_error.max_velocity_rad_s)},
-                    {"rms_residual_deg", f.rms_residual_rad / kDeg},
+                    {"rms_residual_deg", f.rms_residual_rad / kRadPerDeg},
                     {"velocity_limit_active", f.velocity_limit_active},
                     {"warnings", f.warnings}});
   }

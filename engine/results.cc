@@ -73,7 +73,7 @@ nlohmann::json SummarizeCondition(const KickCondition& c, const std::vector<harn
   for (int i = 0; i < n; ++i) {
     start.row(i) = outcomes[i].p_WBallStart.transpose();
     rest.row(i) = outcomes[i].p_WBallRest.transpose();
-    ++statuses[outcomes[i].status];
+    ++statuses[harness::TrialStatusName(outcomes[i].status)];
     falls += outcomes[i].fell;
     if (outcomes[i].contact_time >= 0) {
       contact_speed += outcomes[i].contact_link_speed;

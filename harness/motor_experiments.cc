@@ -16,13 +16,13 @@
 
 #include "harness/random.h"
 #include "harness/world.h"
+#include "robot_model/units.h"
 
 namespace kickbench::harness {
 namespace {
 
 namespace rm = kickbench::robot_model;
 
-constexpr double kDeg = M_PI / 180.0;
 
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
@@ -77,7 +77,7 @@ class RigModel {
     if (rig.encoder_noise_sd_deg >= 0.0) {
       copy_.emplace(model);
       rm::EncoderParams encoder = model.encoder();
-      encoder.noise_sd = rig.encoder_noise_sd_deg * kDeg;
+      encoder.noise_sd = rig.encoder_noise_sd_deg * kRadPerDeg;
       copy_->SetSensorParams(encoder, model.imu());
       model_ = &*copy_;
     }
@@ -250,7 +250,7 @@ std::vector<rm::StepResponse> RecordStepResponses(const rm::RobotModel& model,
         DeriveSeed(DeriveSeed(options.seed, "steps"), static_cast<uint64_t>(robot.index * 64 + motor)));
     std::vector<rm::StepResponse>& out = per_motor[i];
     int step_id = 0;
-    const double margin = options.limit_margin_deg * kDeg;
+    const double margin = options.limit_margin_deg * kRadPerDeg;
     auto record = [&](double target) {
       Eigen::VectorXd command = q_rest;
       command[j] = target;
@@ -275,7 +275,7 @@ std::vector<rm::StepResponse> RecordStepResponses(const rm::RobotModel& model,
     for (double h_deg : options.step_heights_deg) {
       for (double sign : {1.0, -1.0}) {
         const double target =
-            Clamp(q_rest[j] + sign * h_deg * kDeg, joint.lower + margin, joint.upper - margin);
+            Clamp(q_rest[j] + sign * h_deg * kRadPerDeg, joint.lower + margin, joint.upper - margin);
         record(target);     // away from the rest
         record(q_rest[j]);  // and back
       }
@@ -367,9 +367,9 @@ DelayExperimentResult RunDelayExperiment(const rm::RobotModel& model,
     for (int trial = 0; trial < num_trials; ++trial) {
       for (size_t i = 0; i < motors.size(); ++i) {
         const int j = joint[i];
-        const double size = rngs[i].Uniform(options.min_move_deg, options.max_move_deg) * kDeg;
+        const double size = rngs[i].Uniform(options.min_move_deg, options.max_move_deg) * kRadPerDeg;
         double move = rngs[i].Uniform() < 0.5 ? -size : size;
-        if (std::abs(command[j] + move - q_rest[j]) > options.max_excursion_deg * kDeg) move = -move;
+        if (std::abs(command[j] + move - q_rest[j]) > options.max_excursion_deg * kRadPerDeg) move = -move;
         command[j] += move;
         DelayTrial& t = slot(robot, trial, motors[i]);
         t.robot = robot;
@@ -447,22 +447,22 @@ std::vector<Eigen::VectorXd> WalkingLikeCommands(const rm::RobotModel& model,
     Eigen::VectorXd q = q0;
     for (const Leg& leg : legs) {
       const double s = std::sin(phi + leg.phase);
-      const double d_hip = -a * motion.hip_pitch_amplitude_deg * kDeg * s;
-      const double d_knee = a * motion.knee_lift_deg * kDeg * std::max(0.0, s) * std::max(0.0, s);
+      const double d_hip = -a * motion.hip_pitch_amplitude_deg * kRadPerDeg * s;
+      const double d_knee = a * motion.knee_lift_deg * kRadPerDeg * std::max(0.0, s) * std::max(0.0, s);
       q[leg.hip_pitch] += d_hip;
       q[leg.knee] += d_knee;
       q[leg.ankle_pitch] -= d_hip + d_knee;
-      const double d_roll = a * motion.hip_roll_amplitude_deg * kDeg * std::sin(phi);
+      const double d_roll = a * motion.hip_roll_amplitude_deg * kRadPerDeg * std::sin(phi);
       q[leg.hip_roll] += d_roll;
       q[leg.ankle_roll] -= d_roll;
     }
-    q[hip_yaw_pitch] += a * motion.hip_yaw_pitch_amplitude_deg * kDeg * std::sin(2.0 * phi);
+    q[hip_yaw_pitch] += a * motion.hip_yaw_pitch_amplitude_deg * kRadPerDeg * std::sin(2.0 * phi);
     q = model.EnforceCoupling(q);
     for (int j = 0; j < model.num_joints(); ++j) {
       const rm::Joint& joint = model.joints()[j];
       if (q[j] < joint.lower || q[j] > joint.upper) {
         throw std::invalid_argument("walking motion: joint " + joint.name + " leaves its limits at t = " +
-                                    std::to_string(t) + " s (" + std::to_string(q[j] / kDeg) +
+                                    std::to_string(t) + " s (" + std::to_string(q[j] / kRadPerDeg) +
                                     " deg); reduce the amplitudes");
       }
     }
@@ -679,8 +679,8 @@ std::string Table1Markdown(const MotorEvaluationResult& result) {
      << "|---|---:|---:|---:|---:|---:|\n";
   auto row = [&](const std::string& name, const TrackingError& t, double paper_mean,
                  double paper_var) {
-    md << "| " << name << " | " << Fixed(t.mean_abs_error_rad / kDeg, 3) << " | "
-       << Fixed(t.variance_rad2 / (kDeg * kDeg), 4) << " | " << Fixed(t.max_abs_error_rad / kDeg, 3)
+    md << "| " << name << " | " << Fixed(t.mean_abs_error_rad / kRadPerDeg, 3) << " | "
+       << Fixed(t.variance_rad2 / (kRadPerDeg * kRadPerDeg), 4) << " | " << Fixed(t.max_abs_error_rad / kRadPerDeg, 3)
        << " | " << Fixed(paper_mean, 3) << " | " << Fixed(paper_var, 4) << " |\n";
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -709,10 +709,10 @@ std::string Table2Markdown(const MotorEvaluationResult& result) {
                                     : "NAO " + std::to_string(i) + " (robot " +
                                           std::to_string(ev.robot) + ")";
     const bool paper = i < kPaperTable2.size();
-    md << "| " << name << " | " << worn << " | " << Fixed(ev.pooled.mean_abs_error_rad / kDeg, 3)
-       << " | " << Fixed(ev.pooled.variance_rad2 / (kDeg * kDeg), 4) << " | "
-       << Fixed(ev.pooled_unworn.mean_abs_error_rad / kDeg, 3) << " | "
-       << Fixed(ev.pooled_own_delay.mean_abs_error_rad / kDeg, 3) << " | "
+    md << "| " << name << " | " << worn << " | " << Fixed(ev.pooled.mean_abs_error_rad / kRadPerDeg, 3)
+       << " | " << Fixed(ev.pooled.variance_rad2 / (kRadPerDeg * kRadPerDeg), 4) << " | "
+       << Fixed(ev.pooled_unworn.mean_abs_error_rad / kRadPerDeg, 3) << " | "
+       << Fixed(ev.pooled_own_delay.mean_abs_error_rad / kRadPerDeg, 3) << " | "
        << (paper ? Fixed(kPaperTable2[i].mean_abs_error_deg, 3) : "-") << " | "
        << (paper ? Fixed(kPaperTable2[i].variance_deg2, 3) : "-") << " |\n";
   }
@@ -733,7 +733,7 @@ std::string FitTableMarkdown(const MotorEvaluationResult& result) {
        << Fixed(f.parameters.damping, 3) << " +- " << Fixed(f.standard_error.damping, 3) << " | "
        << Fixed(f.parameters.max_velocity_rad_s, 3) << " +- "
        << Fixed(f.standard_error.max_velocity_rad_s, 3) << " | "
-       << Fixed(f.rms_residual_rad / kDeg, 4) << " | " << (f.velocity_limit_active ? "yes" : "no")
+       << Fixed(f.rms_residual_rad / kRadPerDeg, 4) << " | " << (f.velocity_limit_active ? "yes" : "no")
        << " | " << (warnings.empty() ? "-" : warnings) << " |\n";
   }
   return md.str();
@@ -747,9 +747,9 @@ std::string SchemeTableMarkdown(const MotorEvaluationResult& result) {
   for (size_t c = 0; c < result.schemes.size(); ++c) {
     const Pt2SchemeResult& s = result.schemes[c];
     md << "| " << s.scheme.substeps << " | " << s.scheme.skip_samples << " | "
-       << Fixed(s.rms_residual_rad / kDeg, 4) << " | "
-       << Fixed(s.walk_fit_robot.mean_abs_error_rad / kDeg, 4) << " | "
-       << Fixed(s.walk_fit_robot.variance_rad2 / (kDeg * kDeg), 5) << " | "
+       << Fixed(s.rms_residual_rad / kRadPerDeg, 4) << " | "
+       << Fixed(s.walk_fit_robot.mean_abs_error_rad / kRadPerDeg, 4) << " | "
+       << Fixed(s.walk_fit_robot.variance_rad2 / (kRadPerDeg * kRadPerDeg), 5) << " | "
        << (static_cast<int>(c) == result.chosen_scheme ? "**yes**" : "") << " |\n";
   }
   return md.str();

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <ostream>
 
+#include "robot_model/units.h"
+
 namespace kickbench::harness {
 
 StandingSimResult RunStandingSim(const robot_model::RobotModel& model,
@@ -111,7 +113,6 @@ void WriteStandingTraceCsv(const robot_model::RobotModel& model,
   for (const auto& j : model.joints()) out << ",cmd_" << j.name << "_rad";
   for (const auto& j : model.joints()) out << ",meas_" << j.name << "_rad";
   out << "\n";
-  constexpr double kDeg = 180.0 / M_PI;
   char buf[64];
   auto put = [&](double x) {
     std::snprintf(buf, sizeof buf, ",%.9g", x);
@@ -120,8 +121,8 @@ void WriteStandingTraceCsv(const robot_model::RobotModel& model,
   for (const auto& s : samples) {
     std::snprintf(buf, sizeof buf, "%.3f", s.time);
     out << buf;
-    for (double x : {s.p_WTorso.x(), s.p_WTorso.y(), s.p_WTorso.z(), s.torso_roll * kDeg,
-                     s.torso_pitch * kDeg, s.torso_tilt * kDeg, s.ball.p_WBall.x(),
+    for (double x : {s.p_WTorso.x(), s.p_WTorso.y(), s.p_WTorso.z(), s.torso_roll * kDegPerRad,
+                     s.torso_pitch * kDegPerRad, s.torso_tilt * kDegPerRad, s.ball.p_WBall.x(),
                      s.ball.p_WBall.y(), s.ball.p_WBall.z(), s.ball.v_WBall.x(), s.ball.v_WBall.y()}) {
       put(x);
     }

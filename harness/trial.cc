@@ -104,6 +104,17 @@ kickstack::ControllerInput ToControllerInput(const SensorReading& reading) {
   return in;
 }
 
+const char* TrialStatusName(TrialStatus status) {
+  switch (status) {
+    case TrialStatus::kOk: return "ok";
+    case TrialStatus::kFell: return "fell";
+    case TrialStatus::kTimeout: return "timeout";
+    case TrialStatus::kNoContact: return "no_contact";
+    case TrialStatus::kDiverged: return "diverged";
+  }
+  return "?";
+}
+
 uint64_t TrialSeed(uint64_t suite_seed, const std::string& condition, int index) {
   return DeriveSeed(DeriveSeed(suite_seed, condition), static_cast<uint64_t>(index));
 }
@@ -172,7 +183,7 @@ TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spe
   const int max_cycles = static_cast<int>(std::lround(spec.max_duration / period));
   std::vector<Eigen::Isometry3d> X_prev = world.LinkPosesFromBullet();
   int rest_cycles = 0;
-  bool ended = false;
+  bool ended = false, diverged = false;
   for (int k = 0; k < max_cycles && !ended; ++k) {
     const SensorReading reading = world.ReadSensors();
     const Eigen::VectorXd command = controller->Step(ToControllerInput(reading));
@@ -200,7 +211,8 @@ TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spe
     const BallState ball = world.ball_state();
     const RobotState robot = world.robot_state();
     if (!ball.p_WBall.allFinite() || !robot.q.allFinite() || !robot.X_WT.translation().allFinite()) {
-      out.status = "diverged";
+      out.status = TrialStatus::kDiverged;
+      diverged = true;
       ended = true;
       break;
     }
@@ -224,15 +236,15 @@ TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spe
   out.distance = d.norm();
   const Eigen::Vector2d dir(std::cos(spec.kick_direction), std::sin(spec.kick_direction));
   out.angle = out.distance > 0 ? std::atan2(dir.x() * d.y() - dir.y() * d.x(), dir.dot(d)) : 0.0;
-  if (out.status.empty()) {
+  if (!diverged) {
     if (out.fell) {
-      out.status = "fell";
+      out.status = TrialStatus::kFell;
     } else if (!ended) {
-      out.status = "timeout";
+      out.status = TrialStatus::kTimeout;
     } else if (out.contact_time < 0) {
-      out.status = "no_contact";
+      out.status = TrialStatus::kNoContact;
     } else {
-      out.status = "ok";
+      out.status = TrialStatus::kOk;
     }
   }
   return out;
@@ -278,7 +290,7 @@ std::string TrialCsvRow(const TrialOutcome& o) {
     row += ',';
     row.append(buf, end);
   };
-  row += o.condition + "," + std::to_string(o.index) + "," + std::to_string(o.seed) + "," + o.status + "," +
+  row += o.condition + "," + std::to_string(o.index) + "," + std::to_string(o.seed) + "," + TrialStatusName(o.status) + "," +
          (o.fell ? "1" : "0");
   for (double v : {o.p_WBallStart.x(), o.p_WBallStart.y(), o.p_WBallRest.x(), o.p_WBallRest.y(), o.distance,
                    o.angle * 180.0 / M_PI, o.contact_time}) {

@@ -69,11 +69,21 @@ struct TrialSpec {
   bool mirrored = false;
 };
 
+// How a trial ended (trials.csv's `status` column: TrialStatusName).
+enum class TrialStatus {
+  kOk,         // the ball was kicked and came to rest, the robot stood
+  kFell,       // the robot fell
+  kTimeout,    // the time limit ended the trial
+  kNoContact,  // the motion ended without touching the ball
+  kDiverged,   // the simulation produced non-finite states
+};
+const char* TrialStatusName(TrialStatus status);  // "ok", "fell", "timeout", "no_contact", "diverged"
+
 struct TrialOutcome {
   std::string condition;
   int index = 0;
   uint64_t seed = 0;
-  std::string status;                       // ok, fell, timeout, no_contact, diverged
+  TrialStatus status = TrialStatus::kOk;
   bool fell = false;
   Eigen::Vector2d p_WBallStart = Eigen::Vector2d::Zero();
   Eigen::Vector2d p_WBallRest = Eigen::Vector2d::Zero();

@@ -448,9 +448,6 @@ Eigen::Vector3d SimWorld::ImuPointVelocity() const {
          ToEigen(b.robot->getBaseOmega()).cross(p_WImu - X_WB.translation());
 }
 
-Eigen::Vector2d RollPitch(const Eigen::Matrix3d& R) {
-  return Eigen::Vector2d(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)));
-}
 
 SensorReading SimWorld::ReadSensors() {
   const Bullet& b = *bt_;

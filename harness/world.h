@@ -21,6 +21,7 @@
 
 #include "harness/actuator.h"
 #include "harness/random.h"
+#include "robot_model/kinematics.h"
 #include "robot_model/mirror.h"
 #include "robot_model/robot_model.h"
 
@@ -235,7 +236,7 @@ class SimWorld {
   Eigen::Vector3d external_torso_force_W_ = Eigen::Vector3d::Zero();
 };
 
-// Roll and pitch (rad) of a rotation, in the z-y-x (yaw-pitch-roll) convention.
-Eigen::Vector2d RollPitch(const Eigen::Matrix3d& R_WT);
+// Roll and pitch of a rotation (robot_model/kinematics.h).
+using robot_model::RollPitch;
 
 }  // namespace kickbench::harness

@@ -17,8 +17,9 @@ using robot_model::RobotModel;
 
 TorsoTilt RollPitchOf(const Eigen::Matrix3d& R) {
   TorsoTilt t;
-  t.roll_rad = std::atan2(R(2, 1), R(2, 2));
-  t.pitch_rad = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  const Eigen::Vector2d rp = robot_model::RollPitch(R);
+  t.roll_rad = rp.x();
+  t.pitch_rad = rp.y();
   return t;
 }
 

@@ -1,6 +1,14 @@
 #include "robot_model/kinematics.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace kickbench::robot_model {
+
+Eigen::Vector2d RollPitch(const Eigen::Matrix3d& R) {
+  return Eigen::Vector2d(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)));
+}
+
 namespace {
 
 // True if link `link` lies in the subtree moved by joint `joint`.

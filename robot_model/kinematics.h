@@ -28,6 +28,10 @@ std::vector<Eigen::Isometry3d> ComputeLinkPoses(const RobotModel& model, const E
 Eigen::Isometry3d FramePose(const RobotModel& model, const std::vector<Eigen::Isometry3d>& X_link,
                             int frame_index);
 
+// Roll and pitch (rad) of a rotation, in the z-y-x (yaw-pitch-roll) convention: (roll, pitch).
+// The one roll-pitch function of the project (the IMU reading, the ZMP estimator's tilt).
+Eigen::Vector2d RollPitch(const Eigen::Matrix3d& R);
+
 // Whole-body centre of mass in the frame of the given link poses (m).
 Eigen::Vector3d ComputeCenterOfMass(const RobotModel& model,
                                     const std::vector<Eigen::Isometry3d>& X_link);

@@ -125,7 +125,7 @@ TEST(KickSymmetry, LeftAndRightDmpKicksHitTheBallAlikeOnTheSimulatedRobot) {
     std::printf("%s: contact %s at %.2f s, %.2f m/s, %.2f m; kick knee >= %.1f deg before the lift\n",
                 r->outcome.condition.c_str(), r->outcome.contact_link.c_str(), r->outcome.contact_time,
                 r->outcome.contact_link_speed, r->outcome.distance, r->kick_knee_at_swing * 180 / M_PI);
-    EXPECT_EQ(r->outcome.status, "ok");
+    EXPECT_EQ(r->outcome.status, TrialStatus::kOk);
     // The weight shift lowers the CoM so that the kick leg stays bent (it used to reach
     // straight, out of reach of its target, and the lift then outran the knee servo).
     EXPECT_GT(r->kick_knee_at_swing, 30 * M_PI / 180);
@@ -159,8 +159,8 @@ TEST(KickSymmetry, MirroredPerturbationsGiveTheMirroredKickOnTheSymmetricRobot) 
     std::printf("%s: left %.6f m (%.6f, %.6f), mirrored right %.6f m (%.6f, %.6f)\n", kickstack::KickTypeName(type),
                 out[0].distance, out[0].p_WBallRest.x(), out[0].p_WBallRest.y(), out[1].distance,
                 out[1].p_WBallRest.x(), out[1].p_WBallRest.y());
-    ASSERT_EQ(out[0].status, "ok");
-    ASSERT_EQ(out[1].status, "ok");
+    ASSERT_EQ(out[0].status, TrialStatus::kOk);
+    ASSERT_EQ(out[1].status, TrialStatus::kOk);
     // The random inputs are exact mirror images: the ball, and the first readings (encoders
     // with their noise on the mirrored initial pose) and commands.
     EXPECT_EQ(out[0].p_WBallStart.x(), out[1].p_WBallStart.x());

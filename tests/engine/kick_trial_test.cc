@@ -54,9 +54,9 @@ void ExpectIdentical(const TrialOutcome& a, const TrialOutcome& b) {
 TEST(KickTrial, DmpKickHitsTheBallWithTheKickFootWithoutFalling) {
   const TrialOutcome o = RunTrial(DefaultModel(), LeftKickSpec(0), Kick(kickstack::KickType::kDmp));
   std::printf("dmp kick: %s, distance %.2f m, angle %.1f deg, contact %s at %.2f s, %.2f m/s\n",
-              o.status.c_str(), o.distance, o.angle * 180 / M_PI, o.contact_link.c_str(),
+              TrialStatusName(o.status), o.distance, o.angle * 180 / M_PI, o.contact_link.c_str(),
               o.contact_time, o.contact_link_speed);
-  EXPECT_EQ(o.status, "ok");
+  EXPECT_EQ(o.status, TrialStatus::kOk);
   EXPECT_EQ(o.contact_link, "LFoot");
   // The impact columns: the toe moves forward into the ball, which leaves forward, faster than
   // the toe (the foot outweighs the ball), and separates within the first contact's cycle.
@@ -81,7 +81,7 @@ TEST(KickTrial, WithoutFootBallContactTheBallStaysPut) {
   TrialSpec spec = LeftKickSpec(0);
   spec.world.ball_robot_contact = false;
   const TrialOutcome o = RunTrial(DefaultModel(), spec, Kick(kickstack::KickType::kDmp));
-  EXPECT_EQ(o.status, "no_contact");
+  EXPECT_EQ(o.status, TrialStatus::kNoContact);
   EXPECT_FALSE(o.fell);
   EXPECT_LT(o.distance, 1e-6);
 }
@@ -92,7 +92,7 @@ TEST(KickTrial, SerialAndTwoThreadsGiveIdenticalRows) {
   const auto parallel = RunTrials(DefaultModel(), specs, Kick(kickstack::KickType::kKeyframe), 2);
   for (size_t i = 0; i < specs.size(); ++i) {
     ExpectIdentical(serial[i], parallel[i]);
-    EXPECT_EQ(serial[i].status, "ok");
+    EXPECT_EQ(serial[i].status, TrialStatus::kOk);
   }
 }
 

@@ -66,7 +66,7 @@ TEST(SwingPace, PacedStepsNeverExceedTheFractionWhereUnpacedOnesDo) {
     const SwingRun unpaced = RunFullSpeedSeed2(trial, 0.0);
     const SwingRun paced = RunFullSpeedSeed2(trial, fraction);
     std::printf("trial %d: unpaced %s, fastest step %.2f x servo speed; paced %s, %.2f x\n", trial,
-                unpaced.outcome.status.c_str(), unpaced.worst_speed_ratio, paced.outcome.status.c_str(),
+                TrialStatusName(unpaced.outcome.status), unpaced.worst_speed_ratio, TrialStatusName(paced.outcome.status),
                 paced.worst_speed_ratio);
     EXPECT_GT(unpaced.worst_speed_ratio, 2.0) << "trial " << trial;
     EXPECT_LE(paced.worst_speed_ratio, fraction + 1e-9) << "trial " << trial;

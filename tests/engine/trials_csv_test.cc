@@ -12,7 +12,7 @@ namespace {
 TEST(TrialsCsv, EveryNumberReadsBackAsTheSameDouble) {
   TrialOutcome o;
   o.condition = "c";
-  o.status = "ok";
+  o.status = TrialStatus::kOk;
   o.p_WBallStart = Eigen::Vector2d(1.0 / 3.0, -0.1);
   o.p_WBallRest = Eigen::Vector2d(M_PI, 1e-17);
   o.distance = std::sqrt(2.0);

@@ -12,6 +12,7 @@
 
 #include "robot_model/motor_identification.h"
 #include "robot_model/step_response_io.h"
+#include "robot_model/units.h"
 #include "tests/robot_model/test_util.h"
 
 namespace kickbench::harness {
@@ -20,7 +21,6 @@ namespace {
 namespace rm = kickbench::robot_model;
 using robot_model::testing::DefaultModel;
 
-constexpr double kDeg = M_PI / 180.0;
 
 TEST(MotorExperiments, RobotVariantsAreDeterministicAndTheOriginalIsNeverWorn) {
   const rm::RobotModel& model = DefaultModel();
@@ -78,7 +78,7 @@ TEST(MotorExperiments, WalkingLikeMotionIsPeriodicKeepsTheSolesParallelAndStaysI
       max_knee = std::max(max_knee, c[knee] - stand[knee]);
     }
   }
-  EXPECT_NEAR(max_knee, motion.knee_lift_deg * kDeg, 0.01 * kDeg);
+  EXPECT_NEAR(max_knee, motion.knee_lift_deg * kRadPerDeg, 0.01 * kRadPerDeg);
   WalkingMotionOptions huge = motion;
   huge.hip_roll_amplitude_deg = 60.0;
   EXPECT_THROW(WalkingLikeCommands(model, huge), std::invalid_argument);
@@ -115,7 +115,7 @@ TEST(MotorExperiments, TrackingErrorVanishesOnThePt2PlantItselfWithTheRightShift
     EXPECT_EQ(exact.num_samples, static_cast<int>(u.size()) - d);
     EXPECT_LT(exact.max_abs_error_rad, 1e-12) << "d = " << d;
     const TrackingError wrong = EvaluatePt2Tracking(p, scheme, rec, d - 1);
-    EXPECT_GT(wrong.mean_abs_error_rad, 0.1 * kDeg) << "d = " << d;
+    EXPECT_GT(wrong.mean_abs_error_rad, 0.1 * kRadPerDeg) << "d = " << d;
   }
 }
 
@@ -180,9 +180,9 @@ TEST(MotorExperiments, StepRecordingFollowsTheProtocolAndTheDelayConvention) {
     EXPECT_EQ(r.measured_rad[2], r.measured_rad[0]) << r.joint << "/" << r.step_id;
     EXPECT_NE(r.measured_rad[3], r.measured_rad[0]) << r.joint << "/" << r.step_id;
     EXPECT_GT((r.measured_rad[3] - r.measured_rad[0]) * (r.command_rad[0] - r.measured_rad[0]), 0.0);
-    EXPECT_NEAR(r.measured_rad.back(), r.command_rad[0], 0.3 * kDeg) << r.joint << "/" << r.step_id;
+    EXPECT_NEAR(r.measured_rad.back(), r.command_rad[0], 0.3 * kRadPerDeg) << r.joint << "/" << r.step_id;
     const double height = std::abs(r.command_rad[0] - r.measured_rad[0]);
-    EXPECT_NEAR(height, 5.0 * kDeg, 0.3 * kDeg);
+    EXPECT_NEAR(height, 5.0 * kRadPerDeg, 0.3 * kRadPerDeg);
   }
   EXPECT_EQ(count["LHipYawPitch"], 4);
   EXPECT_EQ(count["RHipYawPitch"], 4);
@@ -235,7 +235,7 @@ TEST(MotorExperiments, FittedModelPredictsTheWalkingMotionOnEveryLegJoint) {
     const TrackingError& t = original.joints[j];
     EXPECT_EQ(t.joint, rm::kLegJointNames[j]);
     EXPECT_EQ(t.num_samples, 500 - result.shift_samples);
-    EXPECT_LE(t.mean_abs_error_rad, 0.5 * kDeg) << t.joint;
+    EXPECT_LE(t.mean_abs_error_rad, 0.5 * kRadPerDeg) << t.joint;
     // The model does real work: assuming the joint is already at the command is far worse.
     const rm::StepResponse& rec = original.recordings[j];
     double naive = 0.0;
@@ -245,17 +245,17 @@ TEST(MotorExperiments, FittedModelPredictsTheWalkingMotionOnEveryLegJoint) {
     naive /= t.num_samples;
     EXPECT_GT(naive, 3.0 * t.mean_abs_error_rad) << t.joint;
     std::printf("  %-13s mean |e| %.4f deg, variance %.5f deg^2, max %.3f deg (command-as-position: %.3f deg)\n",
-                t.joint.c_str(), t.mean_abs_error_rad / kDeg, t.variance_rad2 / (kDeg * kDeg),
-                t.max_abs_error_rad / kDeg, naive / kDeg);
+                t.joint.c_str(), t.mean_abs_error_rad / kRadPerDeg, t.variance_rad2 / (kRadPerDeg * kRadPerDeg),
+                t.max_abs_error_rad / kRadPerDeg, naive / kRadPerDeg);
   }
-  EXPECT_LE(original.pooled.mean_abs_error_rad, 0.25 * kDeg);
+  EXPECT_LE(original.pooled.mean_abs_error_rad, 0.25 * kRadPerDeg);
   for (const RobotEvaluation& ev : result.robots) {
     std::printf("  robot %d: all motors %.4f deg (variance %.5f), unworn %.4f, own delay %.4f; worn: %zu\n",
-                ev.robot, ev.pooled.mean_abs_error_rad / kDeg,
-                ev.pooled.variance_rad2 / (kDeg * kDeg), ev.pooled_unworn.mean_abs_error_rad / kDeg,
-                ev.pooled_own_delay.mean_abs_error_rad / kDeg, ev.worn_motors.size());
+                ev.robot, ev.pooled.mean_abs_error_rad / kRadPerDeg,
+                ev.pooled.variance_rad2 / (kRadPerDeg * kRadPerDeg), ev.pooled_unworn.mean_abs_error_rad / kRadPerDeg,
+                ev.pooled_own_delay.mean_abs_error_rad / kRadPerDeg, ev.worn_motors.size());
     EXPECT_EQ(ev.pooled.num_samples, 11 * (500 - result.shift_samples));
-    EXPECT_LE(ev.pooled.mean_abs_error_rad, 0.5 * kDeg);
+    EXPECT_LE(ev.pooled.mean_abs_error_rad, 0.5 * kRadPerDeg);
     // Shifting a worn joint by its own delay can only help that joint.
     EXPECT_LE(ev.pooled_own_delay.mean_abs_error_rad, ev.pooled.mean_abs_error_rad + 1e-12);
   }
@@ -288,7 +288,7 @@ TEST(MotorExperiments, DelayHistogramShowsTheConfiguredDelays) {
   for (int c : h) sum += c;
   EXPECT_EQ(sum, total);
   std::printf("delay histogram (noise %.3f deg): none %d, 10 ms %d, 20 ms %d, 30 ms %d, 40 ms %d, 50 ms %d\n",
-              model.encoder().noise_sd / kDeg, h[0], h[1], h[2], h[3], h[4], h[5]);
+              model.encoder().noise_sd / kRadPerDeg, h[0], h[1], h[2], h[3], h[4], h[5]);
   for (int c = 1; c < static_cast<int>(h.size()); ++c) {
     if (c != 3) {
       EXPECT_GT(h[3], h[c]) << "mode must be at 30 ms, bin " << c * 10 << " ms";
@@ -297,7 +297,7 @@ TEST(MotorExperiments, DelayHistogramShowsTheConfiguredDelays) {
   EXPECT_EQ(h[0], 0);
   for (int c = 5; c < static_cast<int>(h.size()); ++c) EXPECT_EQ(h[c], 0) << c * 10 << " ms";
   EXPECT_GT(h[1] + h[2], 0);  // noise "responses", as in the paper
-  EXPECT_NEAR(noisy.MeanEarlyChange(2), model.encoder().resolution(), 0.01 * kDeg);
+  EXPECT_NEAR(noisy.MeanEarlyChange(2), model.encoder().resolution(), 0.01 * kRadPerDeg);
   int worn_trials = 0, worn_at_40 = 0, unworn_trials = 0, unworn_at_40 = 0;
   for (int r = 0; r < 4; ++r) {
     for (int m = 0; m < kNumLegMotors; ++m) {

@@ -39,7 +39,7 @@ TEST(Trial, SeedsDependOnSuiteConditionAndIndexOnly) {
 // placed (the ball moves only through contact), and the outcome says so.
 TEST(Trial, UntouchedBallStaysPut) {
   const TrialOutcome o = RunTrial(DefaultModel(), Specs(1)[0], HoldStand());
-  EXPECT_EQ(o.status, "no_contact");
+  EXPECT_EQ(o.status, TrialStatus::kNoContact);
   EXPECT_FALSE(o.fell);
   EXPECT_LT(o.contact_time, 0.0);
   EXPECT_LT(o.distance, 1e-6);
