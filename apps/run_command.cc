@@ -19,7 +19,6 @@
 #include "engine/results.h"
 #include "engine/runner.h"
 #include "engine/suite.h"
-#include "robot_model/mirror.h"
 
 namespace kickbench::apps {
 namespace {
@@ -82,9 +81,7 @@ int RunSuiteCommand(const RunOptions& o) {
   options.robot_sidecar = RobotSidecarPath(o.robot);
   options.restart = o.restart;
   options.threads = o.threads;
-  const robot_model::RobotModel model = suite.mirror_symmetric_robot
-                                            ? robot_model::MirrorSymmetricModel(LoadRobotOption(o.robot))
-                                            : LoadRobotOption(o.robot);
+  const robot_model::RobotModel model = LoadRobotOption(o.robot);
   const bool tty = ::isatty(2);
   const int n = static_cast<int>(suite.conditions.size());
   const auto events = [&](const engine::SuiteRunEvent& e) {

@@ -73,6 +73,12 @@ std::shared_ptr<const kickstack::KickEngineResources> KickSetup::Resources(const
   if (c.keyframe_file.empty() && c.motor_model_file.empty() && c.engine == kickstack::KickEngineParams{}) {
     return resources_;
   }
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (const Variant& v : variants_) {
+    if (v.engine == c.engine && v.keyframe_file == c.keyframe_file && v.motor_model_file == c.motor_model_file) {
+      return v.resources;
+    }
+  }
   const std::string file = c.keyframe_file.empty() ? kickstack::DefaultKeyframeKickPath().string() : c.keyframe_file;
   kickstack::ZmpEstimatorParams estimator = kickstack::SimulatedRobotZmpEstimatorParams(model_);
   if (!c.motor_model_file.empty()) {
@@ -80,7 +86,10 @@ std::shared_ptr<const kickstack::KickEngineResources> KickSetup::Resources(const
     estimator.motor = robot_model::ToLegPt2Parameters(set, c.motor_model_file);
     estimator.discretisation = set.discretisation;
   }
-  return kickstack::KickEngineResources::Create(model_, kickstack::LoadKeyframeKick(file), c.engine, &estimator);
+  variants_.push_back({c.engine, c.keyframe_file, c.motor_model_file,
+                       kickstack::KickEngineResources::Create(model_, kickstack::LoadKeyframeKick(file), c.engine,
+                                                              &estimator)});
+  return variants_.back().resources;
 }
 
 namespace {

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -61,13 +62,21 @@ class KickSetup {
   std::vector<harness::TrialSpec> Specs(const KickCondition& c, uint64_t suite_seed, int trials) const;
   // The kick controller of `c` for each trial (the engine resources are built once here).
   harness::ControllerFactory Factory(const KickCondition& c) const;
-  // The kick engine's resources for `c`.
+  // The kick engine's resources for `c`: built once per distinct variant (engine parameters,
+  // key-frame file, motor-model file) and kept; thread-safe.
   std::shared_ptr<const kickstack::KickEngineResources> Resources(const KickCondition& c) const;
   const robot_model::RobotModel& model() const { return model_; }
 
  private:
+  struct Variant {
+    kickstack::KickEngineParams engine;
+    std::string keyframe_file, motor_model_file;
+    std::shared_ptr<const kickstack::KickEngineResources> resources;
+  };
   const robot_model::RobotModel& model_;
-  std::shared_ptr<const kickstack::KickEngineResources> resources_;
+  std::shared_ptr<const kickstack::KickEngineResources> resources_;  // the defaults'
+  mutable std::mutex mutex_;
+  mutable std::vector<Variant> variants_;
 };
 
 // Runs `trials` kicks of `c` (trial seeds from `suite_seed`) with `executor`; `progress(done)`

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "engine/condition.h"
 #include "engine/files.h"
@@ -62,9 +63,12 @@ SuiteRunResult RunSuite(const Suite& suite, const robot_model::RobotModel& model
   // does not load is an input error of this run).
   std::map<std::string, std::unique_ptr<robot_model::RobotModel>> robots;  // by sidecar
   std::map<const robot_model::RobotModel*, std::unique_ptr<KickSetup>> setups;
-  setups[&model] = std::make_unique<KickSetup>(model);
+  std::optional<robot_model::RobotModel> symmetric;  // suite.mirror_symmetric_robot
+  const robot_model::RobotModel& base =
+      suite.mirror_symmetric_robot ? symmetric.emplace(robot_model::MirrorSymmetricModel(model)) : model;
+  setups[&base] = std::make_unique<KickSetup>(base);
   const auto model_of = [&](const KickCondition& c) -> const robot_model::RobotModel& {
-    return c.robot_sidecar.empty() ? model : *robots.at(c.robot_sidecar);
+    return c.robot_sidecar.empty() ? base : *robots.at(c.robot_sidecar);
   };
   for (const SuiteCondition& sc : suite.conditions) {
     const KickCondition& c = sc.condition;
@@ -105,7 +109,7 @@ SuiteRunResult RunSuite(const Suite& suite, const robot_model::RobotModel& model
 
   nlohmann::json context = ContextBlock(o.threads, suite.seed);
   context["suite"] = {{"name", suite.name}, {"path", suite.path}, {"hash", suite.hash}, {"trials", suite.trials}};
-  context["robot"] = model.name();
+  context["robot"] = base.name();
   const int n = static_cast<int>(suite.conditions.size());
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] {

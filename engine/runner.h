@@ -52,7 +52,8 @@ struct SuiteRunResult {
 // data files read at run time: the robot description, the key-frame kick).
 nlohmann::json SuiteManifest(const Suite& suite, const std::string& robot_sidecar);
 
-// Runs (or resumes) `suite` on `model` with `executor`. Throws std::invalid_argument for
+// Runs (or resumes) `suite` on `model` (its mirror-symmetric copy when the suite asks for
+// one; conditions with their own robot load it) with `executor`. Throws std::invalid_argument for
 // files it cannot write.
 SuiteRunResult RunSuite(const Suite& suite, const robot_model::RobotModel& model, const SuiteRunOptions& options,
                         const Executor& executor, const std::function<void(const SuiteRunEvent&)>& events = {});

@@ -77,6 +77,7 @@ Eigen::VectorXd MirrorConfiguration(const std::vector<JointMirror>& map, const E
 }
 
 std::vector<std::string> MirrorAsymmetries(const RobotModel& model, double tolerance) {
+  const std::vector<JointMirror> map = JointMirrorMap(model);
   std::vector<std::string> out;
   char line[320];
   auto check = [&](const std::string& what, double differs) {
@@ -126,7 +127,7 @@ std::vector<std::string> MirrorAsymmetries(const RobotModel& model, double toler
       out.push_back("joint " + other.name + ": axis is not the mirror of " + joint.name + "'s");
       continue;
     }
-    const double sign = JointMirrorMap(model)[model.JointIndex(joint.name)].sign;
+    const double sign = map[model.JointIndex(joint.name)].sign;
     check("joint " + other.name + ": origin differs from the mirror of " + joint.name + "'s",
           (other.X_PJ.matrix() - Mirror(joint.X_PJ).matrix()).cwiseAbs().maxCoeff());
     const auto [lo, hi] = MirrorLimits(joint, sign);
@@ -159,7 +160,6 @@ std::vector<std::string> MirrorAsymmetries(const RobotModel& model, double toler
   }
   std::snprintf(line, sizeof line, "imu: position y = %.6g m, not on the torso's x-z plane", model.imu().p_TImu.y());
   check(line, std::abs(model.imu().p_TImu.y()));
-  const std::vector<JointMirror> map = JointMirrorMap(model);
   for (const std::string& pose : model.PoseNames()) {
     const Eigen::VectorXd q = model.Pose(pose);
     check("pose " + pose + ": not its own mirror image", (MirrorConfiguration(map, q) - q).cwiseAbs().maxCoeff());
@@ -190,10 +190,7 @@ RobotModel MirrorSymmetricModel(const RobotModel& model, Side source) {
   for (int j = 0; j < model.num_joints(); ++j) {
     Joint& joint = joints[j];
     if (MirrorName(joint.name) == joint.name || OnSide(joint.name, source)) continue;
-    int from_index = -1;
-    for (int k = 0; k < model.num_joints(); ++k) {
-      if (map[k].joint == j) from_index = k;
-    }
+    const int from_index = map[j].joint;  // the map is its own inverse
     const Joint& from = model.joints()[from_index];
     joint.X_PJ = Mirror(from.X_PJ);
     std::tie(joint.lower, joint.upper) = MirrorLimits(from, map[from_index].sign);

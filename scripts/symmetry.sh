@@ -9,16 +9,8 @@ set -euo pipefail
 BUILD=${1:-build}
 OUT=${2:-results/symmetry}
 SUITE=${SUITE:-experiments/symmetry.toml}
-SEEDS=${SEEDS:-"1000 1001 1002 1003 1004 1005 1006 1007 1008 1009"}
-mkdir -p "$OUT"
-for s in $SEEDS; do
-  sed "s/^seed = .*/seed = $s/" "$SUITE" > "$OUT/suite_seed$s.toml"
-  "$BUILD/kickbench" run "$OUT/suite_seed$s.toml" --out "$OUT/seed_$s" > "$OUT/seed_$s.log"
-  echo "seed $s: $(tail -1 "$OUT/seed_$s.log")"
-done
+"$(dirname "$0")/run_seeds.sh" "$BUILD" "$OUT" "$SUITE"
 all="$OUT/trials_all.csv"
-head -1 "$OUT/seed_${SEEDS%% *}/trials.csv" > "$all"
-for s in $SEEDS; do tail -n +2 "$OUT/seed_$s/trials.csv" >> "$all"; done
 # t quantile (0.975) by the Cornish-Fisher expansion in 1/df (error < 1e-4 for df >= 30).
 awk -F, 'function tq(df,  z) { z = 1.959964; return z + (z^3 + z) / (4 * df) + (5 * z^5 + 16 * z^3 + 3 * z) / (96 * df^2) }
   NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
