@@ -71,5 +71,8 @@ void RegisterRunCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterReportCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterCompareCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterGateCommand(CLI::App& app, CommandRegistry& registry);
+void RegisterEffectsCommand(CLI::App& app, CommandRegistry& registry);
+void RegisterReplayCommand(CLI::App& app, CommandRegistry& registry);
+void RegisterSynthCommand(CLI::App& app, CommandRegistry& registry);
 
 }  // namespace kickbench::apps

@@ -21,6 +21,7 @@
 #include "engine/demonstration_file.h"
 #include "engine/results.h"
 #include "engine/trace.h"
+#include "engine/effects_file.h"
 #include "engine/world_settings.h"
 #include "harness/trial.h"
 #include "robot_model/robot_model.h"
@@ -48,6 +49,7 @@ struct KickOptions {
   std::string keyframe_file;
   std::string demonstration_file;
   std::string motor_model_file;
+  std::string effects_file;
   std::string actuation = "dc_motor";
   std::string solver = "pgs";
   double ball_contact_stiffness = 0.0;
@@ -112,6 +114,11 @@ int RunKick(const KickOptions& o) {
   const robot_model::RobotModel model =
       LoadRobotOption(o.robot);
   const std::string out = o.out.empty() ? "results/kick_" + condition.name : o.out;
+  if (!o.effects_file.empty()) {
+    condition.effects = engine::LoadEffectsFile(o.effects_file);
+    condition.effects_file = o.effects_file;
+    engine::ConditionWorld(condition, model);  // joint names checked before the kicks run
+  }
   const engine::KickSetup setup(model);
 
   const bool tty = ::isatty(2);
@@ -124,6 +131,9 @@ int RunKick(const KickOptions& o) {
   if (tty) std::fprintf(stderr, "\n");
   nlohmann::json context = ContextBlock(o.threads, o.seed);
   context["world"] = engine::WorldContext(condition.world);
+  if (!condition.effects_file.empty()) {
+    context["effects"] = {{"file", condition.effects_file}, {"effects", engine::EffectsJson(condition.effects)}};
+  }
   const nlohmann::json summary = engine::WriteConditionResults(out, condition, outcomes, context);
   const nlohmann::json doc = {{"context", context}, {"conditions", {summary}}};
   const bool trace = o.trace || o.trace_trial >= 0;
@@ -189,6 +199,8 @@ void RegisterKickCommand(CLI::App& app, CommandRegistry& registry) {
                    "Another key-frame kick file (TOML, kickstack/data/keyframe_kick.toml's format; the DMP imitates it too)");
   kick->add_option("--demonstration", o->demonstration_file,
                    "The kick-foot trajectory the DMP kick imitates (CSV t_s,x_m,y_m,z_m; engine/demonstration_file.h)");
+  kick->add_option("--effects", o->effects_file,
+                   "Plant-effect overlay (TOML, docs/effects.md; `kickbench effects list`)");
   kick->add_option("--motor-model", o->motor_model_file,
                    "The ZMP estimator's PT2 motor model from this file ([pt2.<joint>] tables, e.g. from `kickbench motor fit --out`)");
   kick->add_option("--name", o->name,

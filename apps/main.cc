@@ -28,6 +28,9 @@ int main(int argc, char** argv) {
   RegisterReportCommand(app, registry);
   RegisterCompareCommand(app, registry);
   RegisterGateCommand(app, registry);
+  RegisterEffectsCommand(app, registry);
+  RegisterReplayCommand(app, registry);
+  RegisterSynthCommand(app, registry);
 
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

@@ -68,6 +68,7 @@ void AddSimulatedRobotOptions(CLI::App* app, engine::SimulatedRobotOptions* o) {
                   "Bullet constraint-solver iterations (0: the world's default)")
       ->capture_default_str();
   app->add_flag("--no-noise", o->no_noise, "encoders quantise only (no Gaussian noise)");
+  app->add_option("--effects", o->effects_file, "plant-effect overlay of the simulated robots (docs/effects.md)");
 }
 
 // The study's options with --robot resolved to a sidecar path.

@@ -9,6 +9,7 @@
 
 #include "apps/command.h"
 #include "apps/output.h"
+#include "engine/effects_file.h"
 #include "harness/standing_sim.h"
 #include "robot_model/robot_model.h"
 
@@ -26,6 +27,7 @@ struct SimOptions {
   double ball_deceleration_m_s2 = harness::BallParams{}.rolling_deceleration;
   std::string trace;
   std::string robot;
+  std::string effects_file;
   bool json = false;
 };
 
@@ -62,6 +64,11 @@ int RunSim(const SimOptions& o) {
   so.ball_sliding = o.sliding;
   so.world.sensor_noise = !o.no_noise;
   so.world.ball.rolling_deceleration = o.ball_deceleration_m_s2;
+  harness::EffectList effects;
+  if (!o.effects_file.empty()) {
+    effects = engine::LoadEffectsFile(o.effects_file);
+    harness::ApplyEffects(effects, o.effects_file, model, &so.world);  // after the options: the overlay wins
+  }
   const harness::StandingSimResult r = harness::RunStandingSim(model, so);
   if (!o.trace.empty()) {
     std::ostringstream csv;
@@ -72,6 +79,7 @@ int RunSim(const SimOptions& o) {
   const double rtf = o.duration_s / r.wall_time;
   nlohmann::json j = {
       {"context", ContextBlock(1, o.seed)},
+      {"effects", engine::EffectsJson(effects)},
       {"duration_s", o.duration_s},
       {"fell", r.fell},
       {"fall_time_s", r.fall_time},
@@ -124,6 +132,7 @@ void RegisterSimCommand(CLI::App& app, CommandRegistry& registry) {
   sim->add_option("--ball-deceleration-m-s2", o->ball_deceleration_m_s2,
                   "Rolling resistance as a constant deceleration")->capture_default_str();
   sim->add_flag("--no-noise", o->no_noise, "Sensors without noise (quantisation only)");
+  sim->add_option("--effects", o->effects_file, "Plant-effect overlay (TOML, docs/effects.md)");
   sim->add_option("--trace", o->trace, "Write a per-cycle CSV trace to this file");
   AddRobotOption(sim, &o->robot);
   sim->add_flag("--json", o->json, "Machine-readable summary on stdout");

@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "engine/demonstration_file.h"
+#include "engine/effects_file.h"
 #include "kickstack/keyframe_kick.h"
 #include "robot_model/pt2_parameters_io.h"
 
@@ -102,7 +103,7 @@ std::shared_ptr<const kickstack::KickEngineResources> KickSetup::Resources(const
 namespace {
 
 harness::TrialSpec MakeSpec(const kickstack::KickEngineResources& resources, const KickCondition& c,
-                            uint64_t suite_seed, int index) {
+                            const harness::WorldConfig& world, uint64_t suite_seed, int index) {
   harness::TrialSpec s;
   s.condition = c.name;
   s.index = index;
@@ -112,20 +113,27 @@ harness::TrialSpec MakeSpec(const kickstack::KickEngineResources& resources, con
   s.p_WBall = resources.NominalBall(c.leg) + c.ball_offset;
   s.kick_direction = 0.0;
   s.perturbations = c.perturbations;
-  s.world = c.world;
+  s.world = world;
   return s;
 }
 
 }  // namespace
 
+harness::WorldConfig ConditionWorld(const KickCondition& c, const robot_model::RobotModel& model) {
+  harness::WorldConfig world = c.world;
+  if (!c.effects.empty()) harness::ApplyEffects(c.effects, c.effects_file.empty() ? "effects" : c.effects_file, model, &world);
+  return world;
+}
+
 harness::TrialSpec KickSetup::Spec(const KickCondition& c, uint64_t suite_seed, int index) const {
-  return MakeSpec(*Resources(c), c, suite_seed, index);
+  return MakeSpec(*Resources(c), c, ConditionWorld(c, model_), suite_seed, index);
 }
 
 std::vector<harness::TrialSpec> KickSetup::Specs(const KickCondition& c, uint64_t suite_seed, int trials) const {
   const auto resources = Resources(c);
   std::vector<harness::TrialSpec> specs;
-  for (int i = 0; i < trials; ++i) specs.push_back(MakeSpec(*resources, c, suite_seed, i));
+  const harness::WorldConfig world = ConditionWorld(c, model_);
+  for (int i = 0; i < trials; ++i) specs.push_back(MakeSpec(*resources, c, world, suite_seed, i));
   return specs;
 }
 

@@ -42,7 +42,15 @@ struct KickCondition {
   // The trial seeds of another condition (suite key `seeds_of`): common random numbers, so
   // that two variants' kicks pair trial by trial (`kickbench compare`).
   std::string seeds_of;
+  // Plant effects of the simulated robot (engine/effects_file.h: suite key `effects`, option
+  // --effects), applied to `world` for every trial; effects_file names their file.
+  harness::EffectList effects;
+  std::string effects_file;
 };
+
+// The world of `c`'s trials: c.world with its effects applied (model joint names checked);
+// std::invalid_argument naming the effects file otherwise.
+harness::WorldConfig ConditionWorld(const KickCondition& c, const robot_model::RobotModel& model);
 
 // A condition name names a directory and a CSV cell, and seeds the trials: 1-64 letters,
 // digits, '_' or '-'.

@@ -12,6 +12,7 @@
 
 #include <tbb/info.h>
 
+#include "engine/effects_file.h"
 #include "engine/files.h"
 #include "plotting/figure.h"
 #include "robot_model/pt2_parameters_io.h"
@@ -77,6 +78,10 @@ hn::SuspendedRigOptions Rig(const SimulatedRobotOptions& o) {
   hn::SuspendedRigOptions rig;
   rig.sensor_noise = !o.no_noise;
   rig.solver_iterations = o.solver_iterations;
+  if (!o.effects_file.empty()) {
+    rig.effects = LoadEffectsFile(o.effects_file);
+    rig.effects_source = o.effects_file;
+  }
   return rig;
 }
 
@@ -113,6 +118,7 @@ json SimContext(const std::string& program, uint64_t seed, const SimulatedRobotO
   context["rig"] = "suspended: torso held at 0.6 m, legs hanging free, stand pose";
   context["encoder_noise"] = !o.no_noise;
   context["solver_iterations"] = o.solver_iterations;
+  if (!o.effects_file.empty()) context["effects"] = {{"file", o.effects_file}, {"effects", EffectsJson(LoadEffectsFile(o.effects_file))}};
   return context;
 }
 

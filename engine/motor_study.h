@@ -70,6 +70,7 @@ struct SimulatedRobotOptions {
   uint64_t family_seed = harness::RobotFamilyOptions{}.seed;
   int solver_iterations = 0;  // Bullet constraint-solver iterations; 0: the world's default
   bool no_noise = false;      // encoders quantise only
+  std::string effects_file;   // plant-effect overlay of the simulated robots (empty: none)
 };
 
 // motor record: step responses of the leg motors of one robot of the family, written to `out`

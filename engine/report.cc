@@ -126,6 +126,7 @@ std::string SuiteTableMarkdown(const Suite& suite, const std::vector<nlohmann::j
     if (v.contains("keyframe_file")) what += (what.empty() ? "" : ", ") + std::string("key-frame file ") + v["keyframe_file"].get<std::string>();
     if (v.contains("demonstration_file")) what += (what.empty() ? "" : ", ") + std::string("demonstration ") + v["demonstration_file"].get<std::string>();
     if (v.contains("motor_model_file")) what += (what.empty() ? "" : ", ") + std::string("motor model ") + v["motor_model_file"].get<std::string>();
+    if (v.contains("effects")) what += (what.empty() ? "" : ", ") + std::string("effects ") + v["effects"]["file"].get<std::string>();
     if (v.contains("robot")) what += (what.empty() ? "" : ", ") + std::string("robot ") + v["robot"].get<std::string>();
     if (v["world"] != WorldContext(harness::WorldConfig{})) what += (what.empty() ? "" : ", ") + std::string("world ") + v["world"].dump();
     if (!what.empty()) variants += "- `" + c.condition.name + "`: " + what + "\n";

@@ -6,6 +6,7 @@
 #include <map>
 #include <variant>
 
+#include "engine/effects_file.h"
 #include "engine/files.h"
 #include "engine/world_settings.h"
 #include "plotting/figure.h"
@@ -61,6 +62,7 @@ nlohmann::json VariantJson(const KickCondition& c) {
   if (!c.demonstration_file.empty()) j["demonstration_file"] = c.demonstration_file;
   if (!c.robot_sidecar.empty()) j["robot"] = c.robot_sidecar;
   if (!c.motor_model_file.empty()) j["motor_model_file"] = c.motor_model_file;
+  if (!c.effects_file.empty()) j["effects"] = {{"file", c.effects_file}, {"effects", EffectsJson(c.effects)}};
   return j;
 }
 

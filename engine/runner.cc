@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "engine/condition.h"
+#include "engine/effects_file.h"
 #include "engine/files.h"
 #include "engine/report.h"
 #include "engine/results.h"
@@ -37,6 +38,7 @@ nlohmann::json SuiteManifest(const Suite& suite, const std::string& robot_sideca
     if (!c.condition.keyframe_file.empty()) variant_files.push_back(c.condition.keyframe_file);
     if (!c.condition.demonstration_file.empty()) variant_files.push_back(c.condition.demonstration_file);
     if (!c.condition.motor_model_file.empty()) variant_files.push_back(c.condition.motor_model_file);
+    if (!c.condition.effects_file.empty()) variant_files.push_back(c.condition.effects_file);
   }
   std::sort(dirs.begin() + 2, dirs.end());
   dirs.erase(std::unique(dirs.begin() + 2, dirs.end()), dirs.end());
@@ -49,10 +51,18 @@ nlohmann::json SuiteManifest(const Suite& suite, const std::string& robot_sideca
     for (const fs::path& f : files) data += f.filename().string() + '\0' + ReadFile(f);
   }
   for (const fs::path& f : variant_files) data += f.string() + '\0' + ReadFile(f);
-  return {{"suite_hash", suite.hash},
-          {"binary_hash", ContentHash(ReadFile("/proc/self/exe"))},
-          {"data_hash", ContentHash(data)},
-          {"robot", robot_sidecar}};
+  // The plant-effect overlays, by condition (their files' bytes are in data_hash too).
+  nlohmann::json effects = nlohmann::json::object();
+  for (const SuiteCondition& c : suite.conditions) {
+    if (c.condition.effects_file.empty()) continue;
+    effects[c.condition.name] = {{"file", c.condition.effects_file}, {"effects", EffectsJson(c.condition.effects)}};
+  }
+  nlohmann::json manifest = {{"suite_hash", suite.hash},
+                             {"binary_hash", ContentHash(ReadFile("/proc/self/exe"))},
+                             {"data_hash", ContentHash(data)},
+                             {"robot", robot_sidecar}};
+  if (!effects.empty()) manifest["effects"] = effects;
+  return manifest;
 }
 
 SuiteRunResult RunSuite(const Suite& suite, const robot_model::RobotModel& model, const SuiteRunOptions& o,
@@ -80,6 +90,7 @@ SuiteRunResult RunSuite(const Suite& suite, const robot_model::RobotModel& model
       setups[robots[c.robot_sidecar].get()] = std::make_unique<KickSetup>(*robots[c.robot_sidecar]);
     }
     setups.at(&model_of(c))->Resources(c);  // loads the key-frame file, builds the engine
+    ConditionWorld(c, model_of(c));          // the effects' joints exist in the model
   }
 
   fs::path out = fs::path(o.out.empty() ? "results/" + suite.name : o.out).lexically_normal();

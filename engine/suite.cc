@@ -14,6 +14,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "engine/effects_file.h"
 #include "engine/files.h"
 #include "engine/world_settings.h"
 #include "kickstack/kick_engine.h"
@@ -66,6 +67,7 @@ struct Settings {
   std::optional<std::string> demonstration_file;  // resolved likewise
   std::optional<std::string> robot;          // sidecar, resolved likewise
   std::optional<std::string> motor_model_file;  // PT2 tables, resolved likewise
+  std::optional<std::string> effects;           // plant-effect overlay, resolved likewise
   // [world]: each key as WorldSettings names it.
   std::optional<std::string> actuation, solver, ball_contact, rotor_inertia;
   std::optional<double> ball_contact_stiffness_N_m, physics_step_ms;
@@ -74,7 +76,7 @@ struct Settings {
 
 const std::set<std::string> kSettingKeys = {"kick",  "leg",   "ball_offset_mm", "speed_fraction", "trace",
                                             "perturbations", "engine", "world", "keyframe_file", "robot",
-                                            "motor_model_file", "demonstration_file"};
+                                            "motor_model_file", "demonstration_file", "effects"};
 
 // A path in a suite, relative to the suite file's directory; it must be a readable file.
 std::string SuitePath(const TomlTableReader& t, const std::string& key, const std::string& source) {
@@ -150,6 +152,7 @@ Settings ReadSettings(const TomlTableReader& t, const std::string& source) {
   if (t.Has("demonstration_file")) s.demonstration_file = SuitePath(t, "demonstration_file", source);
   if (t.Has("robot")) s.robot = SuitePath(t, "robot", source);
   if (t.Has("motor_model_file")) s.motor_model_file = SuitePath(t, "motor_model_file", source);
+  if (t.Has("effects")) s.effects = SuitePath(t, "effects", source);
   if (t.Has("kick")) s.kick = ParseKickType(t.Dotted("kick"), t.Choice("kick", {"keyframe", "dmp"}));
   if (t.Has("leg")) s.leg = ParseLeg(t.Dotted("leg"), t.Choice("leg", {"left", "right"}));
   if (t.Has("ball_offset_mm")) {
@@ -298,6 +301,8 @@ Suite ParseSuite(const std::string& text, const std::string& source) {
     sc.condition.demonstration_file = Pick(own.demonstration_file, defaults.demonstration_file, std::string());
     sc.condition.robot_sidecar = Pick(own.robot, defaults.robot, std::string());
     sc.condition.motor_model_file = Pick(own.motor_model_file, defaults.motor_model_file, std::string());
+    sc.condition.effects_file = Pick(own.effects, defaults.effects, std::string());
+    if (!sc.condition.effects_file.empty()) sc.condition.effects = LoadEffectsFile(sc.condition.effects_file);
     sc.trace = Pick(own.trace, defaults.trace, false);
     if (c.Has("reference")) sc.reference = ReadReference(c.Table("reference"));
     if (c.Has("mirror_of")) {

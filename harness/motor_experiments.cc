@@ -99,6 +99,7 @@ std::unique_ptr<SimWorld> MakeSuspendedWorld(const rm::RobotModel& model,
   config.with_ball = false;
   config.sensor_noise = rig.sensor_noise;
   if (rig.solver_iterations > 0) config.solver_iterations = rig.solver_iterations;
+  ApplyEffects(rig.effects, rig.effects_source, model, &config);
   auto world = std::make_unique<SimWorld>(model, config, seed, robot.variation);
   Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
   X_WT.translation().z() = rig.torso_height_m;

@@ -37,6 +37,7 @@
 #include <Eigen/Core>
 
 #include "harness/actuator.h"
+#include "harness/effects.h"
 #include "robot_model/motor_identification.h"
 #include "robot_model/pt2_motor_model.h"
 #include "robot_model/robot_model.h"
@@ -84,6 +85,8 @@ struct SuspendedRigOptions {
   double encoder_noise_sd_deg = -1.0;  // < 0: the robot model's; else overrides it
   int settle_cycles = 50;          // cycles in the rest pose before the first experiment
   int solver_iterations = 0;       // Bullet constraint-solver iterations; 0: WorldConfig's
+  EffectList effects;              // plant effects of the rig's robot (harness/effects.h)
+  std::string effects_source;      // their file, for messages
 };
 
 // ---------------------------------------------------------------------------------------

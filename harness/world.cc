@@ -157,6 +157,7 @@ SimWorld::SimWorld(const robot_model::RobotModel& model, const WorldConfig& conf
             for (size_t j = 0; j < variation.size(); ++j) {
               if (variation[j].delay_cycles > 0) d[j] = variation[j].delay_cycles;
             }
+            for (size_t j = 0; j < config.effects.joints.size(); ++j) d[j] += config.effects.joints[j].extra_delay_cycles;
             return d;
           }(),
           model.ZeroConfiguration()),
@@ -172,6 +173,18 @@ SimWorld::SimWorld(const robot_model::RobotModel& model, const WorldConfig& conf
   if (config.mirrored_noise) noise_mirror_ = robot_model::JointMirrorMap(model);
   if (config.rotor_inertia_on_joint && config.actuation != Actuation::kDcMotor) {
     throw std::invalid_argument("world: rotor inertia on its joint needs the dc_motor actuation");
+  }
+  const std::vector<JointEffects>& joint_effects = config.effects.joints;
+  if (!joint_effects.empty() && static_cast<int>(joint_effects.size()) != model.num_joints()) {
+    throw std::invalid_argument("world: joint effects need one entry per joint");
+  }
+  for (size_t j = 0; j < joint_effects.size(); ++j) {
+    const JointEffects& e = joint_effects[j];
+    if ((e.coulomb_friction_N_m > 0 || e.viscous_friction_N_m_s > 0) && config.actuation != Actuation::kDcMotor) {
+      throw std::invalid_argument("world: the joint friction effects need the dc_motor actuation");
+    }
+    servo_[j].velocity_limit *= e.velocity_limit_scale;
+    servo_[j].torque_limit *= e.torque_limit_scale;
   }
   extremes_.max_abs_torque = Eigen::VectorXd::Zero(model.num_joints());
   speed_filter_ = Eigen::VectorXd::Zero(model.num_joints());
@@ -234,7 +247,21 @@ void SimWorld::BuildRobot() {
     b.frames[i] = PrincipalFrame(link.p_LCom, I);
   }
   const robot_model::Link& torso = model_.links()[0];
-  b.robot = std::make_unique<btMultiBody>(n, torso.mass, ToBt(b.frames[0].principal),
+  double torso_mass = torso.mass;
+  if (config_.effects.torso_extra_mass_kg > 0) {
+    // The torso_mass effect: a point mass dm at p, combined with the torso's mass m0 (centre c0,
+    // inertia I0) by the parallel-axis theorem about the new centre c.
+    const double dm = config_.effects.torso_extra_mass_kg;
+    const Eigen::Vector3d& p = config_.effects.p_TExtraMass;
+    const Eigen::Vector3d c = (torso.mass * torso.p_LCom + dm * p) / (torso.mass + dm);
+    auto shift = [](const Eigen::Vector3d& r) {
+      return Eigen::Matrix3d(r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+    };
+    const Eigen::Matrix3d I = torso.I_Com + torso.mass * shift(torso.p_LCom - c) + dm * shift(p - c);
+    b.frames[0] = PrincipalFrame(c, I);
+    torso_mass += dm;
+  }
+  b.robot = std::make_unique<btMultiBody>(n, torso_mass, ToBt(b.frames[0].principal),
                                           config_.fixed_base, /*canSleep=*/false);
   for (int j = 0; j < n; ++j) {
     const robot_model::Joint& joint = model_.joints()[j];
@@ -313,7 +340,8 @@ void SimWorld::BuildRobot() {
     const int bullet_link = i == 0 ? -1 : link.parent_joint;
     auto collider = std::make_unique<btMultiBodyLinkCollider>(b.robot.get(), bullet_link);
     collider->setCollisionShape(compound.get());
-    collider->setFriction(is_foot[i] ? contact.foot_friction : contact.link_friction);
+    const double foot_friction = config_.foot_friction >= 0 ? config_.foot_friction : contact.foot_friction;
+    collider->setFriction(is_foot[i] ? foot_friction : contact.link_friction);
     collider->setRestitution(contact.restitution);
     collider->setRollingFriction(0.0);
     b.shapes.push_back(std::move(compound));
@@ -380,6 +408,8 @@ void SimWorld::PlaceRobot(const Eigen::Isometry3d& X_WT, const Eigen::VectorXd& 
   b.robot->updateCollisionObjectWorldTransforms(b.scratch_q, b.scratch_v);
   delay_line_.Fill(q);
   targets_ = q;
+  lagged_target_ = q;
+  backlash_target_ = q;
   speed_filter_.setZero();
   impact_ = ImpactRecord{};
   has_last_imu_velocity_ = false;
@@ -457,7 +487,6 @@ Eigen::Vector3d SimWorld::ImuPointVelocity() const {
 
 
 SensorReading SimWorld::ReadSensors() {
-  const Bullet& b = *bt_;
   SensorReading r;
   r.time = time();
   const double res = model_.encoder().resolution();
@@ -469,14 +498,14 @@ SensorReading SimWorld::ReadSensors() {
     if (config_.mirrored_noise) encoder_noise = robot_model::MirrorConfiguration(noise_mirror_, encoder_noise);
   }
   for (int j = 0; j < model_.num_joints(); ++j) {
-    r.joint_angles[j] = std::round((b.robot->getJointPos(j) + encoder_noise[j]) / res) * res;
+    r.joint_angles[j] = std::round((MeasuredJoint(j) + encoder_noise[j]) / res) * res;
   }
   const RobotState s = robot_state();
   const Eigen::Matrix3d& R_WT = s.X_WT.linear();
   const Eigen::Vector2d rp = RollPitch(R_WT);
   const robot_model::ImuParams& imu = model_.imu();
-  r.torso_roll = rp.x();
-  r.torso_pitch = rp.y();
+  r.torso_roll = rp.x() + config_.effects.imu_roll_bias_rad;
+  r.torso_pitch = rp.y() + config_.effects.imu_pitch_bias_rad;
   r.gyro = R_WT.transpose() * s.w_WT;
   // Accelerometer: the IMU point's mean acceleration over the last control period (its
   // velocity differenced at the samples), minus gravity, in the torso frame.
@@ -506,9 +535,10 @@ void SimWorld::UpdateMotorConstraints() {
   const double dt = config_.physics_step;
   robot.clearForcesAndTorques();
   if (!external_torso_force_W_.isZero()) robot.addBaseForce(ToBt(external_torso_force_W_));
+  const Eigen::VectorXd& targets = EffectiveTargets();
   for (int j = 0; j < model_.num_joints(); ++j) {
     const ServoParams& p = servo_[j];
-    const double w = ServoSpeedCommand(p, targets_[j], robot.getJointPos(j));
+    const double w = ServoSpeedCommand(p, targets[j], MeasuredJoint(j));
     const double v = robot.getJointVel(j);
     // The speed after this step, by the exact solution of the first-order lag; the
     // constraint (gain 1) reaches it with at most the torque limit.
@@ -657,9 +687,10 @@ void SimWorld::UpdateServos() {
     inverse_mass_ -= U * ldlt.solve(U.transpose());
     a_free -= U * ldlt.solve(J * v_full / dt + J * a_free_full);
   }
+  const Eigen::VectorXd& targets = EffectiveTargets();
   for (int j = 0; j < n; ++j) {
     const ServoParams& p = servo_[j];
-    const double w = ServoSpeedCommand(p, targets_[j], robot.getJointPos(j));
+    const double w = ServoSpeedCommand(p, targets[j], MeasuredJoint(j));
     // The speed filter, by the exact solution of its first-order lag over the step.
     speed_filter_[j] += (w - speed_filter_[j]) * -std::expm1(-dt / p.velocity_time_constant);
   }
@@ -673,11 +704,18 @@ void SimWorld::UpdateServos() {
     const Eigen::MatrixXd inverse_mass_rotor = K.solve(inverse_mass_);
     const Eigen::VectorXd a_rotor = K.solve(a_free);
     applied_torque_ = ImplicitServoTorques(servo_, speed_filter_, qdot, a_rotor, inverse_mass_rotor, dt);
-    const Eigen::VectorXd qddot = a_rotor + inverse_mass_rotor * applied_torque_;
-    for (int j = 0; j < n; ++j) robot.addJointTorque(j, applied_torque_[j] - armature_[j] * qddot[j]);
+    const Eigen::VectorXd friction = SolveJointFriction(qdot, a_rotor, inverse_mass_rotor, &applied_torque_);
+    const Eigen::VectorXd tau = applied_torque_ + friction;
+    const Eigen::VectorXd qddot = a_rotor + inverse_mass_rotor * tau;
+    for (int j = 0; j < n; ++j) robot.addJointTorque(j, tau[j] - armature_[j] * qddot[j]);
   } else {
     applied_torque_ = ImplicitServoTorques(servo_, speed_filter_, qdot, a_free, inverse_mass_, dt);
-    for (int j = 0; j < n; ++j) robot.addJointTorque(j, applied_torque_[j]);
+    if (config_.effects.any_joint()) {
+      const Eigen::VectorXd friction = SolveJointFriction(qdot, a_free, inverse_mass_, &applied_torque_);
+      for (int j = 0; j < n; ++j) robot.addJointTorque(j, applied_torque_[j] + friction[j]);
+    } else {
+      for (int j = 0; j < n; ++j) robot.addJointTorque(j, applied_torque_[j]);
+    }
   }
   if (!external_torso_force_W_.isZero()) robot.addBaseForce(ToBt(external_torso_force_W_));
 }
@@ -691,7 +729,10 @@ void SimWorld::StepPhysics() {
   if (bt_->ball && config_.ball.impulse_impact && config_.ball_robot_contact) {
     impulse_contact_ = ResolveBallImpact(&impulse_link_, &impulse_point_W_);
   }
-  if (bt_->ball) bt_->ball->clearForcesAndTorques();
+  if (bt_->ball) {
+    bt_->ball->clearForcesAndTorques();
+    if (config_.effects.any_ball_force()) bt_->ball->addBaseForce(ToBt(BallEffectForce()));
+  }
   bt_->world->stepSimulation(config_.physics_step, 0, config_.physics_step);
   ++step_count_;
   AccumulateContacts();
@@ -824,11 +865,90 @@ std::vector<Eigen::Isometry3d> SimWorld::LinkPosesFromBullet() const {
 Eigen::Vector3d SimWorld::CenterOfMassFromBullet() const {
   Bullet& b = *bt_;
   b.robot->forwardKinematics(b.scratch_q, b.scratch_v);
-  Eigen::Vector3d sum = model_.links()[0].mass * ToEigen(b.robot->getBasePos());
+  double mass = b.robot->getBaseMass();  // the torso's, with the torso_mass effect
+  Eigen::Vector3d sum = mass * ToEigen(b.robot->getBasePos());
   for (int j = 0; j < model_.num_joints(); ++j) {
     sum += b.robot->getLinkMass(j) * ToEigen(b.robot->getLink(j).m_cachedWorldTransform.getOrigin());
+    mass += b.robot->getLinkMass(j);
   }
-  return sum / model_.total_mass();
+  return sum / mass;
+}
+
+const Eigen::VectorXd& SimWorld::EffectiveTargets() {
+  const std::vector<JointEffects>& e = config_.effects.joints;
+  if (e.empty()) return targets_;
+  const double dt = config_.physics_step;
+  for (size_t j = 0; j < e.size(); ++j) {
+    // command_lag: the exact solution of tau x' = u - x over the step.
+    if (e[j].command_lag_s > 0) {
+      lagged_target_[j] += (targets_[j] - lagged_target_[j]) * -std::expm1(-dt / e[j].command_lag_s);
+    } else {
+      lagged_target_[j] = targets_[j];
+    }
+    // backlash: the play operator, out within half the width of its input.
+    const double half = 0.5 * e[j].backlash_rad;
+    backlash_target_[j] = std::clamp(backlash_target_[j], lagged_target_[j] - half, lagged_target_[j] + half);
+  }
+  return backlash_target_;
+}
+
+double SimWorld::MeasuredJoint(int j) const {
+  const double q = bt_->robot->getJointPos(j);
+  return config_.effects.joints.empty() ? q : q + config_.effects.joints[j].encoder_offset_rad;
+}
+
+Eigen::VectorXd SimWorld::SolveJointFriction(const Eigen::VectorXd& qdot, const Eigen::VectorXd& a,
+                                             const Eigen::MatrixXd& Minv, Eigen::VectorXd* motor) const {
+  const std::vector<JointEffects>& e = config_.effects.joints;
+  Eigen::VectorXd friction = Eigen::VectorXd::Zero(qdot.size());
+  if (e.empty()) return friction;
+  const double dt = config_.physics_step;
+  const Eigen::VectorXd qddot = a + Minv * *motor;
+  for (size_t j = 0; j < e.size(); ++j) {
+    const double b = e[j].viscous_friction_N_m_s, fc = e[j].coulomb_friction_N_m;
+    if (b <= 0 && fc <= 0) continue;
+    // The joint's own law, the other joints' torques held: its speed at the end of the step is
+    // v1 = v0 + dt d (tau_m + tau_f), d its own inverse inertia, v0 without its own torque.
+    const ServoParams& p = servo_[j];
+    const double d = Minv(j, j), C = p.SpeedGain(), w = speed_filter_[j];
+    const double v0 = qdot[j] + dt * (qddot[j] - d * (*motor)[j]);
+    const auto [lo, hi] = MotorTorqueBounds(p, qdot[j]);
+    // Sticks (v1 = 0) when the Coulomb torque can hold what the motor and the rest apply.
+    const double motor_still = std::clamp(C * w, lo, hi);
+    const double hold = -v0 / (dt * d) - motor_still;
+    if (std::abs(hold) <= fc) {
+      (*motor)[j] = motor_still;
+      friction[j] = hold;
+      continue;
+    }
+    // Slides: Coulomb at its limit against the motion, viscous -b v1, the motor's C (w - v1)
+    // within its bounds.
+    const double coulomb = hold > 0 ? fc : -fc;
+    double v1 = (v0 + dt * d * (C * w + coulomb)) / (1.0 + dt * d * (C + b));
+    double tau_m = C * (w - v1);
+    if (tau_m < lo || tau_m > hi) {
+      tau_m = std::clamp(tau_m, lo, hi);
+      v1 = (v0 + dt * d * (tau_m + coulomb)) / (1.0 + dt * d * b);
+    }
+    (*motor)[j] = tau_m;
+    friction[j] = coulomb - b * v1;
+  }
+  return friction;
+}
+
+Eigen::Vector3d SimWorld::BallEffectForce() const {
+  const PlantEffects& e = config_.effects;
+  const BallParams& p = config_.ball;
+  const BallState s = ball_state();
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d v_h(s.v_WBall.x(), s.v_WBall.y(), 0.0);
+  const bool on_floor = s.p_WBall.z() < p.radius + 1e-3;
+  // rolling_drag: a force at the centre F gives a rolling ball a = F / (m (1 + k)).
+  if (on_floor) f -= p.mass * (1.0 + p.inertia_factor) * e.rolling_drag_1_s * v_h;
+  f -= 0.5 * kAirDensity * e.air_drag_coefficient * M_PI * p.radius * p.radius * s.v_WBall.norm() * s.v_WBall;
+  f += p.mass * config_.gravity * std::sin(e.field_slope_rad) *
+       Eigen::Vector3d(std::cos(e.field_slope_direction_rad), std::sin(e.field_slope_direction_rad), 0.0);
+  return f;
 }
 
 double SimWorld::TorsoTilt() const {

@@ -20,6 +20,7 @@
 #include <Eigen/Geometry>
 
 #include "harness/actuator.h"
+#include "harness/effects.h"
 #include "harness/random.h"
 #include "robot_model/kinematics.h"
 #include "robot_model/mirror.h"
@@ -89,6 +90,10 @@ struct WorldConfig {
   bool with_ball = true;
   bool ball_robot_contact = true;  // false: the ball passes through the robot (for tests)
   BallParams ball;
+  // The feet's Coulomb coefficient; < 0: the sidecar's (the foot_floor_friction effect).
+  double foot_friction = -1.0;
+  // The plant effects the world applies itself (harness/effects.h; none by default).
+  PlantEffects effects;
 };
 
 struct SensorReading {
@@ -206,6 +211,19 @@ class SimWorld {
   void BuildBall();
   void UpdateServos();
   void UpdateMotorConstraints();
+  // The joint effects on the servo's target (lag, backlash) for this physics step; returns
+  // the targets the servos act on (targets_ itself when no joint effect is set).
+  const Eigen::VectorXd& EffectiveTargets();
+  // Joint j's position as its servo and encoder see it (with the encoder offset effect).
+  double MeasuredJoint(int j) const;
+  // The joint friction effects (returned, N m) for the joints' response qddot = a + Minv tau:
+  // per joint with friction, its motor torque (`motor`, updated) and friction solved together,
+  // implicit in the joint's own speed at the end of the step (sticking when Coulomb friction
+  // can hold it), the other joints' torques held.
+  Eigen::VectorXd SolveJointFriction(const Eigen::VectorXd& qdot, const Eigen::VectorXd& a,
+                                     const Eigen::MatrixXd& Minv, Eigen::VectorXd* motor) const;
+  // The ball effects' force on the ball for this physics step (world frame, N).
+  Eigen::Vector3d BallEffectForce() const;
   void AccumulateContacts();
   void RecordImpact(bool ball_contact, int bullet_link, const Eigen::Vector3d& p_W);
   // Fills J (rows: 3 per floor contact point of the last step) and U = Minv J^T; the
@@ -221,6 +239,8 @@ class SimWorld {
   std::vector<ServoParams> servo_;
   CommandDelayLine delay_line_;
   Eigen::VectorXd targets_;
+  Eigen::VectorXd lagged_target_;     // command_lag effect: the lag's state per joint
+  Eigen::VectorXd backlash_target_;   // backlash effect: the play operator's output
   Eigen::VectorXd speed_filter_;    // w_f per joint (actuator.h), rad/s
   Eigen::VectorXd applied_torque_;  // the motor torque of the last physics step, N m
   Eigen::MatrixXd inverse_mass_;    // joint block of the tree's inverse mass matrix (scratch)

@@ -174,26 +174,10 @@ TEST_F(RunCliTest, InterruptedRunResumesToIdenticalResults) {
   ASSERT_EQ(first.exit_code, 0) << first.err;
 
   // Start the same suite, kill it (SIGKILL: no cleanup) once its first condition is done.
-  const std::string binary = testing::Binary(), out = resumed.string();
-  std::vector<std::string> args = {binary, "run", suite, "--threads", "2", "--out", out};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
+  const std::string out = resumed.string();
   const fs::path staging = dir_ / ".resumed.partial";
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(staging / "first" / ".complete") && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it could be interrupted";
+  ASSERT_TRUE(RunKilledWhen({"run", suite, "--threads", "2", "--out", out}, staging / "first" / ".complete"))
+      << "the run ended before it could be interrupted";
   EXPECT_FALSE(fs::exists(resumed)) << "an unfinished run must not look complete";
   ASSERT_TRUE(fs::exists(staging / "first" / "trials.csv"));
 

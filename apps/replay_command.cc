@@ -1,0 +1,143 @@
+// `kickbench replay joints LOG.csv | ball TRACK.csv | kicks KICKS.csv --suite SUITE.toml`:
+// measured data replayed in simulation (engine/replay.h), with residuals per channel and a
+// figure, written to --out. Every input is read and checked before anything is simulated or
+// written.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "apps/command.h"
+#include "apps/output.h"
+#include "engine/effects_file.h"
+#include "engine/replay.h"
+#include "engine/suite.h"
+
+namespace kickbench::apps {
+namespace {
+
+struct ReplayOptions {
+  std::string input;
+  std::string out;
+  std::string effects_file;
+  std::string robot;
+  std::string suite;
+  int fit_samples = 10;
+  std::string launch = "sliding";
+  int threads = 0;
+  bool json = false;
+};
+
+// The overlay of --effects applied to a default world (and its JSON for the context).
+harness::WorldConfig World(const ReplayOptions& o, const robot_model::RobotModel& model, nlohmann::json* context) {
+  harness::WorldConfig world;
+  if (o.effects_file.empty()) return world;
+  const harness::EffectList effects = engine::LoadEffectsFile(o.effects_file);
+  harness::ApplyEffects(effects, o.effects_file, model, &world);
+  (*context)["effects"] = {{"file", o.effects_file}, {"effects", engine::EffectsJson(effects)}};
+  return world;
+}
+
+int Report(const ReplayOptions& o, const std::vector<engine::ChannelResidual>& residuals, const std::string& what) {
+  if (o.json) {
+    std::cout << ReadFileOrThrow(o.out + "/replay.json", "replay") << std::flush;
+  } else {
+    std::printf("%s", engine::ResidualTable(residuals).c_str());
+    std::printf("%s; wrote %s/replay.csv, residuals.csv, replay.json and the figures\n", what.c_str(), o.out.c_str());
+  }
+  return 0;
+}
+
+int RunReplayJoints(const ReplayOptions& o) {
+  const robot_model::RobotModel model = LoadRobotOption(o.robot);
+  const engine::JointLog log = engine::ReadJointLog(o.input, model);
+  nlohmann::json context = ContextBlock(1, 0);
+  context["program"] = "kickbench replay joints";
+  context["log"] = {{"file", o.input}, {"hash", ContentHash(ReadFileOrThrow(o.input, "joint log"))}};
+  const harness::WorldConfig world = World(o, model, &context);
+  WarnIfNotRelease();
+  const engine::JointReplay r = engine::ReplayJoints(model, log, world);
+  engine::WriteJointReplay(o.out, r, context);
+  return Report(o, r.residuals, std::to_string(log.t.size()) + " samples on the " +
+                                    engine::RigName(log.rig) + " robot, rms " + Format("%.4f", r.rms_rad * 180 / M_PI) + " deg");
+}
+
+int RunReplayBall(const ReplayOptions& o) {
+  if (o.fit_samples < 2 || o.fit_samples > 1000) {
+    throw std::invalid_argument("option --fit-samples: expected a count in [2, 1000], got " + std::to_string(o.fit_samples));
+  }
+  const robot_model::RobotModel model = LoadRobotOption(o.robot);
+  const engine::BallTrack track = engine::ReadBallTrack(o.input);
+  if (o.fit_samples > track.t.size()) {
+    throw std::invalid_argument("option --fit-samples: expected at most the track's " + std::to_string(track.t.size()) +
+                                " samples, got " + std::to_string(o.fit_samples));
+  }
+  nlohmann::json context = ContextBlock(1, 0);
+  context["program"] = "kickbench replay ball";
+  context["track"] = {{"file", o.input}, {"hash", ContentHash(ReadFileOrThrow(o.input, "ball track"))}};
+  context["fit_samples"] = o.fit_samples;
+  const harness::WorldConfig world = World(o, model, &context);
+  WarnIfNotRelease();
+  if (o.launch != "sliding" && o.launch != "rolling") {
+    throw std::invalid_argument("option --launch: expected sliding or rolling, got '" + o.launch + "'");
+  }
+  context["launch"] = o.launch;
+  const engine::BallReplay r = engine::ReplayBall(model, track, world, o.fit_samples, o.launch == "sliding");
+  engine::WriteBallReplay(o.out, r, context);
+  return Report(o, r.residuals, "launch " + Format("%.3f", r.v_Launch.norm()) + " m/s, final error " +
+                                    Format("%.3f", r.final_error_m) + " m");
+}
+
+int RunReplayKicks(const ReplayOptions& o) {
+  CheckThreadsOption(o.threads);
+  const engine::Suite suite = engine::LoadSuite(o.suite);
+  const std::vector<engine::MeasuredKick> kicks = engine::ReadMeasuredKicks(o.input);
+  const robot_model::RobotModel model = LoadRobotOption(o.robot);
+  nlohmann::json context = ContextBlock(o.threads, suite.seed);
+  context["program"] = "kickbench replay kicks";
+  context["kicks"] = {{"file", o.input}, {"hash", ContentHash(ReadFileOrThrow(o.input, "kick outcomes"))}};
+  context["suite"] = {{"path", suite.path}, {"hash", suite.hash}};
+  harness::EffectList extra;
+  if (!o.effects_file.empty()) {
+    extra = engine::LoadEffectsFile(o.effects_file);
+    harness::WorldConfig check;
+    harness::ApplyEffects(extra, o.effects_file, model, &check);
+    context["effects"] = {{"file", o.effects_file}, {"effects", engine::EffectsJson(extra)}};
+  }
+  WarnIfNotRelease();
+  const engine::KickReplay r =
+      engine::ReplayKicks(model, suite, kicks, extra, o.effects_file, engine::ThreadExecutor(o.threads));
+  engine::WriteKickReplay(o.out, r, context);
+  return Report(o, r.residuals, std::to_string(kicks.size()) + " measured kicks in " +
+                                    std::to_string(r.conditions.size()) + " conditions");
+}
+
+}  // namespace
+
+void RegisterReplayCommand(CLI::App& app, CommandRegistry& registry) {
+  auto o = std::make_shared<ReplayOptions>();
+  CLI::App* replay = app.add_subcommand("replay", "Replay measured data in simulation: residuals and a figure (docs/measured_data.md)");
+  replay->require_subcommand(1);
+  const auto common = [&](CLI::App* c, const char* input_help) {
+    c->add_option("input", o->input, input_help)->required();
+    c->add_option("--out", o->out, "Output directory")->required();
+    c->add_option("--effects", o->effects_file, "Plant-effect overlay of the simulation (docs/effects.md)");
+    c->add_flag("--json", o->json, "Print replay.json instead of the residual table");
+    AddRobotOption(c, &o->robot);
+  };
+  CLI::App* joints = replay->add_subcommand("joints", "Drive the robot with a joint log's commands; simulated encoders beside the logged");
+  common(joints, "Joint log CSV (t_s, cmd_<Joint>_rad, meas_<Joint>_rad)");
+  registry.Add(joints, [o] { return RunReplayJoints(*o); });
+  CLI::App* ball = replay->add_subcommand("ball", "Launch the ball from a track's first samples; simulated track beside the logged");
+  common(ball, "Ball track CSV (t_s, ball_x_m, ball_y_m)");
+  ball->add_option("--fit-samples", o->fit_samples, "First samples the launch is fitted to")->capture_default_str();
+  ball->add_option("--launch", o->launch, "sliding (no spin: a kicked ball) or rolling")->capture_default_str();
+  registry.Add(ball, [o] { return RunReplayBall(*o); });
+  CLI::App* kicks = replay->add_subcommand("kicks", "Simulate measured kick conditions through their suite; means beside the measured");
+  common(kicks, "Kick outcomes CSV (condition, ball_rest_x_m, ball_rest_y_m, ...)");
+  kicks->add_option("--suite", o->suite, "The suite that says what each condition was")->required();
+  kicks->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str();
+  registry.Add(kicks, [o] { return RunReplayKicks(*o); });
+}
+
+}  // namespace kickbench::apps
