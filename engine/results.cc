@@ -67,16 +67,26 @@ nlohmann::json VariantJson(const KickCondition& c) {
 }
 
 nlohmann::json SummarizeCondition(const KickCondition& c, const std::vector<harness::TrialOutcome>& outcomes) {
-  const int n = static_cast<int>(outcomes.size());
+  // Diverged trials are counted and described, but their positions are meaningless: the
+  // statistics are over the others.
+  nlohmann::json divergences = nlohmann::json::array();
+  for (const harness::TrialOutcome& o : outcomes) {
+    if (o.status == harness::TrialStatus::kDiverged) divergences.push_back({{"trial", o.index}, {"diagnostic", o.divergence}});
+  }
+  const int n = static_cast<int>(outcomes.size()) - static_cast<int>(divergences.size());
   Eigen::MatrixXd start(n, 2), rest(n, 2);
   std::map<std::string, int> statuses;
   int falls = 0;
   double contact_speed = 0;
   int contacts = 0;
-  for (int i = 0; i < n; ++i) {
-    start.row(i) = outcomes[i].p_WBallStart.transpose();
-    rest.row(i) = outcomes[i].p_WBallRest.transpose();
-    ++statuses[harness::TrialStatusName(outcomes[i].status)];
+  for (int k = 0, i = 0; k < static_cast<int>(outcomes.size()); ++k) {
+    ++statuses[harness::TrialStatusName(outcomes[k].status)];
+    if (outcomes[k].status == harness::TrialStatus::kDiverged) continue;
+    start.row(i) = outcomes[k].p_WBallStart.transpose();
+    rest.row(i++) = outcomes[k].p_WBallRest.transpose();
+  }
+  for (int i = 0; i < static_cast<int>(outcomes.size()); ++i) {
+    if (outcomes[i].status == harness::TrialStatus::kDiverged) continue;
     falls += outcomes[i].fell;
     if (outcomes[i].contact_time_s >= 0) {
       contact_speed += outcomes[i].contact_link_speed_m_s;
@@ -92,6 +102,10 @@ nlohmann::json SummarizeCondition(const KickCondition& c, const std::vector<harn
   j["variant"] = VariantJson(c);
   j["kicks"] = n;
   j["falls"] = falls;
+  if (!divergences.empty()) {
+    j["diverged"] = static_cast<int>(divergences.size());
+    j["divergences"] = divergences;
+  }
   const stats::ProportionInterval fall_rate = stats::ClopperPearson(falls, n);
   j["fall_rate"] = {{"rate", fall_rate.rate},
                     {"ci95", {fall_rate.lower, fall_rate.upper}},
@@ -148,18 +162,30 @@ std::string ConditionTable(const std::vector<nlohmann::json>& summaries) {
   std::snprintf(line, sizeof line, "%-16s %5s %5s %9s %9s %18s %8s %9s %6s\n", "condition", "kicks", "falls", "dist_m",
                 "angle_deg", "location_cm", "H", "p", "normal");
   out += line;
+  std::string notes;
   for (const auto& s : summaries) {
     const bool has_h = s.contains("royston_h") && !s["royston_h"].is_null();
-    std::snprintf(line, sizeof line, "%-16s %5d %5d %9.2f %9.2f (%7.2f, %7.2f) %8.3f %9.3g %6s\n",
+    // Statistics need two kicks: with fewer the cells say so ("-") instead of printing zeros.
+    const auto cell = [&](const char* key, const char* format, int index = -1) {
+      if (!s.contains(key) || s[key].is_null()) return std::string("-");
+      return Format(format, index < 0 ? s[key].get<double>() : s[key][index].get<double>());
+    };
+    std::snprintf(line, sizeof line, "%-16s %5d %5d %9s %9s (%7s, %7s) %8s %9s %6s\n",
                   s["condition"].get<std::string>().c_str(), s["kicks"].get<int>(), s["falls"].get<int>(),
-                  s.value("avg_distance_m", 0.0), s.value("avg_angular_deviation_deg", 0.0),
-                  s.contains("avg_ball_location_cm") ? s["avg_ball_location_cm"][0].get<double>() : 0.0,
-                  s.contains("avg_ball_location_cm") ? s["avg_ball_location_cm"][1].get<double>() : 0.0,
-                  has_h ? s["royston_h"].get<double>() : NAN, has_h ? s["royston_p"].get<double>() : NAN,
+                  cell("avg_distance_m", "%.2f").c_str(), cell("avg_angular_deviation_deg", "%.2f").c_str(),
+                  cell("avg_ball_location_cm", "%.2f", 0).c_str(), cell("avg_ball_location_cm", "%.2f", 1).c_str(),
+                  has_h ? Format("%.3f", s["royston_h"].get<double>()).c_str() : "-",
+                  has_h ? Format("%.3g", s["royston_p"].get<double>()).c_str() : "-",
                   has_h ? (s["normal"].get<bool>() ? "yes" : "no") : "-");
     out += line;
+    if (s.contains("diverged")) {
+      notes += s["condition"].get<std::string>() + ": " + std::to_string(s["diverged"].get<int>()) +
+               " diverged trial(s), not in the statistics; first: trial " +
+               std::to_string(s["divergences"][0]["trial"].get<int>()) + ", " +
+               s["divergences"][0]["diagnostic"].get<std::string>() + "\n";
+    }
   }
-  return out;
+  return out + notes;
 }
 
 }  // namespace kickbench::engine

@@ -191,6 +191,14 @@ TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spe
     world.StepControlCycle(command);
     if (observer) observer(world, *controller, reading, command);
     if (out.motion_end_time_s < 0 && controller->Done()) out.motion_end_time_s = world.time();
+    // A blown-up state ends the trial at once, before anything reads it as a fall or a kick.
+    out.divergence = DivergenceDiagnostic(world);
+    if (!out.divergence.empty()) {
+      out.status = TrialStatus::kDiverged;
+      diverged = true;
+      ended = true;
+      break;
+    }
 
     const std::vector<Eigen::Isometry3d> X = world.LinkPosesFromBullet();
     const ContactSummary& contacts = world.last_cycle_contacts();
@@ -210,13 +218,6 @@ TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spe
     X_prev = X;
 
     const BallState ball = world.ball_state();
-    const RobotState robot = world.robot_state();
-    if (!ball.p_WBall.allFinite() || !robot.q.allFinite() || !robot.X_WT.translation().allFinite()) {
-      out.status = TrialStatus::kDiverged;
-      diverged = true;
-      ended = true;
-      break;
-    }
     rest_cycles = ball.v_WBall.head<2>().norm() < spec.ball_rest_speed ? rest_cycles + 1 : 0;
     const bool motion_over = controller->Done() || out.fell;
     if (motion_over && rest_cycles >= 10 && (out.contact_time_s >= 0 || world.time() > out.motion_end_time_s + 1.0)) {
@@ -249,6 +250,37 @@ TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spe
     }
   }
   return out;
+}
+
+std::string DivergenceDiagnostic(const SimWorld& world) {
+  const auto at = [&](const std::string& what, double value, const char* unit, double limit) {
+    char buf[160];
+    if (std::isfinite(value)) {
+      std::snprintf(buf, sizeof buf, "t = %.3f s: %s %.6g %s (limit %g)", world.time(), what.c_str(), value, unit, limit);
+    } else {
+      std::snprintf(buf, sizeof buf, "t = %.3f s: %s %g (not finite)", world.time(), what.c_str(), value);
+    }
+    return std::string(buf);
+  };
+  const auto bad = [](double v, double limit) { return !std::isfinite(v) || std::abs(v) > limit; };
+  const RobotState r = world.robot_state();
+  const Eigen::Vector3d p = r.X_WT.translation();
+  if (!r.X_WT.matrix().allFinite() || p.norm() > 1e3) {
+    return at("torso position", r.X_WT.matrix().allFinite() ? p.norm() : NAN, "m", 1e3);
+  }
+  if (bad(r.v_WT.norm(), 100)) return at("torso speed", r.v_WT.norm(), "m/s", 100);
+  if (bad(r.w_WT.norm(), 1000)) return at("torso angular speed", r.w_WT.norm(), "rad/s", 1000);
+  const robot_model::RobotModel& model = world.model();
+  for (int j = 0; j < model.num_joints(); ++j) {
+    if (!std::isfinite(r.q[j])) return at("joint " + model.joints()[j].name + " angle", r.q[j], "rad", 0);
+    if (bad(r.qdot[j], 500)) return at("joint " + model.joints()[j].name + " speed", r.qdot[j], "rad/s", 500);
+  }
+  if (world.config().with_ball) {
+    const BallState b = world.ball_state();
+    if (!b.p_WBall.allFinite() || b.p_WBall.norm() > 1e3) return at("ball position", b.p_WBall.norm(), "m", 1e3);
+    if (bad(b.v_WBall.norm(), 100)) return at("ball speed", b.v_WBall.norm(), "m/s", 100);
+  }
+  return "";
 }
 
 std::vector<TrialOutcome> RunTrials(const robot_model::RobotModel& model,

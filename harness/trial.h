@@ -103,7 +103,15 @@ struct TrialOutcome {
                                      // support polygon (0: inside)
   double motion_end_time_s = -1.0;   // when the controller reported Done
   double sim_time_s = 0.0;           // simulated
+  // kDiverged: what blew up, where and when, on one line ("t = 0.530 s: joint LKneePitch
+  // velocity 812 rad/s (limit 500)"); empty otherwise. Not in trials.csv (summary.json has it).
+  std::string divergence;
 };
+
+// The first sign of a blown-up simulation in `world`, as a diagnostic line, or "": a non-finite
+// or exploding torso pose or velocity (beyond 1 km, 100 m/s, 1000 rad/s), joint angle or speed
+// (beyond 500 rad/s), or ball state (beyond 1 km, 100 m/s). Checked after every control cycle.
+std::string DivergenceDiagnostic(const SimWorld& world);
 
 // What the controller gets of a sensor reading (every control cycle).
 kickstack::ControllerInput ToControllerInput(const SensorReading& reading);
