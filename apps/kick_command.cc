@@ -56,6 +56,7 @@ struct KickOptions {
   std::string ball_contact = "impulse";
   std::string rotor_inertia = "link";
   int solver_iterations = harness::WorldConfig{}.solver_iterations;
+  bool no_fast_forward = false;
   double physics_step_ms = harness::WorldConfig{}.physics_step * 1e3;
 };
 
@@ -104,6 +105,7 @@ int RunKick(const KickOptions& o) {
   world.ball_contact_stiffness_N_m = o.ball_contact_stiffness;
   world.solver_iterations = o.solver_iterations;
   world.physics_step_ms = o.physics_step_ms;
+  world.fast_forward = !o.no_fast_forward;
   condition.world = engine::ResolveWorld(world, [](const std::string& key) {
     std::string option = "option --" + key;
     for (char& ch : option) ch = ch == '_' ? '-' : ch;
@@ -191,6 +193,9 @@ void RegisterKickCommand(CLI::App& app, CommandRegistry& registry) {
       ->capture_default_str();
   kick->add_option("--solver-iterations", o->solver_iterations, "Constraint solver iterations per physics step")
       ->capture_default_str();
+  kick->add_flag("--no-fast-forward", o->no_fast_forward,
+                 "Simulate the robot to the end (default: the ball finishes alone once the motion has ended, the "
+                 "robot stands still and the ball is out of reach; identical outcomes, docs/performance.md)");
   kick->add_option("--physics-step-ms", o->physics_step_ms, "Physics step (ms; must divide the 10 ms control period)")
       ->capture_default_str();
   kick->add_option("--engine", o->engine,

@@ -72,6 +72,7 @@ struct Settings {
   std::optional<std::string> actuation, solver, ball_contact, rotor_inertia;
   std::optional<double> ball_contact_stiffness_N_m, physics_step_ms;
   std::optional<int> solver_iterations;
+  std::optional<bool> fast_forward;
 };
 
 const std::set<std::string> kSettingKeys = {"kick",  "leg",   "ball_offset_mm", "speed_fraction", "trace",
@@ -105,7 +106,8 @@ void ReadEngine(const TomlTableReader& e, Settings* s) {
 
 void ReadWorld(const TomlTableReader& w, Settings* s) {
   w.RejectUnknown({"actuation", "solver", "ball_contact", "ball_contact_stiffness_N_m", "solver_iterations",
-                   "physics_step_ms", "rotor_inertia"});
+                   "physics_step_ms", "rotor_inertia", "fast_forward"});
+  if (w.Has("fast_forward")) s->fast_forward = w.Boolean("fast_forward");
   if (w.Has("actuation")) s->actuation = w.Choice("actuation", {"dc_motor", "motor_constraint"});
   if (w.Has("solver")) s->solver = w.Choice("solver", {"pgs", "dantzig"});
   if (w.Has("ball_contact")) s->ball_contact = w.Choice("ball_contact", {"impulse", "bullet"});
@@ -207,6 +209,7 @@ harness::WorldConfig ResolveWorldSettings(const Settings& own, const Settings& d
                                       w.ball_contact_stiffness_N_m);
   w.solver_iterations = Pick(own.solver_iterations, defaults.solver_iterations, w.solver_iterations);
   w.physics_step_ms = Pick(own.physics_step_ms, defaults.physics_step_ms, w.physics_step_ms);
+  w.fast_forward = Pick(own.fast_forward, defaults.fast_forward, w.fast_forward);
   return ResolveWorld(w, [](const std::string& key) { return "world." + key; });  // checked when read
 }
 

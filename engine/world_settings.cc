@@ -51,6 +51,7 @@ harness::WorldConfig ResolveWorld(const WorldSettings& s, const std::function<st
     fail("rotor_inertia", "link or joint", "'" + s.rotor_inertia + "'");
   }
   w.rotor_inertia_on_joint = s.rotor_inertia == "joint";
+  w.fast_forward = s.fast_forward;
   if (w.rotor_inertia_on_joint && w.actuation != harness::Actuation::kDcMotor) {
     fail("rotor_inertia", "link with actuation motor_constraint (joint needs dc_motor)", "'joint'");
   }
@@ -58,13 +59,15 @@ harness::WorldConfig ResolveWorld(const WorldSettings& s, const std::function<st
 }
 
 nlohmann::json WorldContext(const harness::WorldConfig& w) {
-  return {{"actuation", w.actuation == harness::Actuation::kDcMotor ? "dc_motor" : "motor_constraint"},
+  nlohmann::json j = {{"actuation", w.actuation == harness::Actuation::kDcMotor ? "dc_motor" : "motor_constraint"},
           {"solver", w.solver == harness::ContactSolver::kPgs ? "pgs" : "dantzig"},
           {"ball_contact_stiffness_N_m", w.ball.contact_stiffness},
           {"ball_contact", w.ball.impulse_impact ? "impulse" : "bullet"},
           {"rotor_inertia", w.rotor_inertia_on_joint ? "joint" : "link"},
           {"solver_iterations", w.solver_iterations},
           {"physics_step_s", w.physics_step}};
+  if (!w.fast_forward) j["fast_forward"] = false;  // only when off: the default's files stay as before
+  return j;
 }
 
 }  // namespace kickbench::engine

@@ -19,6 +19,7 @@ struct WorldSettings {
   std::string rotor_inertia = "link";    // link | joint (harness::WorldConfig::rotor_inertia_on_joint)
   double ball_contact_stiffness_N_m = 0.0;  // 0: rigid; > 0: Bullet's compliant contact
   int solver_iterations = harness::WorldConfig{}.solver_iterations;
+  bool fast_forward = true;  // harness::WorldConfig::fast_forward
   double physics_step_ms = harness::WorldConfig{}.physics_step * 1e3;
 };
 

@@ -120,6 +120,24 @@ uint64_t TrialSeed(uint64_t suite_seed, const std::string& condition, int index)
   return DeriveSeed(DeriveSeed(suite_seed, condition), static_cast<uint64_t>(index));
 }
 
+namespace {
+
+// The fast-forward's conditions (WorldConfig::fast_forward). Out of reach: the ball is 0.3 m
+// from every link origin (a NAO leg is 0.3 m long, and the motion has ended) and not rolling
+// towards the torso. Still: torso under 1 cm/s and 0.05 rad/s, every joint under 0.05 rad/s.
+bool BallOutOfReach(const std::vector<Eigen::Isometry3d>& X, const BallState& ball) {
+  for (const Eigen::Isometry3d& x : X) {
+    if ((x.translation() - ball.p_WBall).head<2>().norm() < 0.3) return false;
+  }
+  return ball.v_WBall.head<2>().dot((ball.p_WBall - X[0].translation()).head<2>()) >= 0.0;
+}
+
+bool RobotStill(const RobotState& r) {
+  return r.v_WT.norm() < 0.01 && r.w_WT.norm() < 0.05 && r.qdot.cwiseAbs().maxCoeff() < 0.05;
+}
+
+}  // namespace
+
 TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spec,
                       const ControllerFactory& factory, const TrialObserver& observer) {
   const Perturbations& pert = spec.perturbations;
@@ -185,7 +203,22 @@ TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spe
   std::vector<Eigen::Isometry3d> X_prev = world.LinkPosesFromBullet();
   int rest_cycles = 0;
   bool ended = false, diverged = false;
+  const bool fast_forward = config.fast_forward && config.effects.field_slope_rad == 0.0;
   for (int k = 0; k < max_cycles && !ended; ++k) {
+    if (world.robot_released()) {
+      // The fast-forward: the ball alone until it rests (the robot no longer matters).
+      world.StepControlCycle(world.servo_targets());
+      const BallState ball = world.ball_state();
+      if (!ball.p_WBall.allFinite() || ball.v_WBall.norm() > 100) {
+        out.divergence = DivergenceDiagnostic(world);
+        out.status = TrialStatus::kDiverged;
+        diverged = true;
+        break;
+      }
+      rest_cycles = ball.v_WBall.head<2>().norm() < spec.ball_rest_speed ? rest_cycles + 1 : 0;
+      if (rest_cycles >= 10) ended = true;
+      continue;
+    }
     const SensorReading reading = world.ReadSensors();
     const Eigen::VectorXd command = controller->Step(ToControllerInput(reading));
     world.StepControlCycle(command);
@@ -222,6 +255,9 @@ TrialOutcome RunTrial(const robot_model::RobotModel& model, const TrialSpec& spe
     const bool motion_over = controller->Done() || out.fell;
     if (motion_over && rest_cycles >= 10 && (out.contact_time_s >= 0 || world.time() > out.motion_end_time_s + 1.0)) {
       ended = true;
+    } else if (fast_forward && motion_over && out.contact_time_s >= 0 && BallOutOfReach(X, ball) &&
+               (out.fell || RobotStill(world.robot_state()))) {
+      world.ReleaseRobot();
     }
   }
   out.sim_time_s = world.time();

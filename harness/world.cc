@@ -720,7 +720,26 @@ void SimWorld::UpdateServos() {
   if (!external_torso_force_W_.isZero()) robot.addBaseForce(ToBt(external_torso_force_W_));
 }
 
+void SimWorld::ReleaseRobot() {
+  if (robot_released_) return;
+  Bullet& b = *bt_;
+  for (auto& m : b.motors) b.world->removeMultiBodyConstraint(m.get());
+  for (auto& c : b.robot_colliders) b.world->removeCollisionObject(c.get());
+  b.world->removeMultiBody(b.robot.get());
+  b.floor_contacts.clear();
+  robot_released_ = true;
+}
+
 void SimWorld::StepPhysics() {
+  if (robot_released_) {
+    if (bt_->ball) {
+      bt_->ball->clearForcesAndTorques();
+      if (config_.effects.any_ball_force()) bt_->ball->addBaseForce(ToBt(BallEffectForce()));
+    }
+    bt_->world->stepSimulation(config_.physics_step, 0, config_.physics_step);
+    ++step_count_;
+    return;
+  }
   if (impact_.contact_time < 0) {
     const btScalar* v = bt_->robot->getVelocityVector();
     bt_->pre_step_velocity.assign(v, v + 6 + bt_->robot->getNumDofs());

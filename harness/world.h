@@ -94,6 +94,13 @@ struct WorldConfig {
   double foot_friction = -1.0;
   // The plant effects the world applies itself (harness/effects.h; none by default).
   PlantEffects effects;
+  // Trials only (harness/trial.h): once the motion has ended (or the robot fell), the robot
+  // stands still and the ball rolls out of its reach, the robot leaves the simulation and the
+  // ball finishes alone (SimWorld::ReleaseRobot). The ball's floor contact is solved apart
+  // from the robot's, so its path does not change: trials.csv byte-identical over 100 kicks
+  // (docs/performance.md; tests/engine/fast_forward_test.cc bounds it by 1 mm). Ignored with a
+  // field slope (the ball could roll back).
+  bool fast_forward = true;
 };
 
 struct SensorReading {
@@ -203,6 +210,10 @@ class SimWorld {
   double TorsoTilt() const;
   // True once the torso has tilted beyond 45 deg or dropped below 0.15 m.
   bool Fallen() const;
+  // Takes the robot out of the Bullet world (the fast-forward): from then on a physics step
+  // moves the ball alone, the robot's state stays as it was and its servos are off. For good.
+  void ReleaseRobot();
+  bool robot_released() const { return robot_released_; }
 
  private:
   struct Bullet;  // the Bullet objects, kept out of this header
@@ -253,6 +264,7 @@ class SimWorld {
   CycleExtremes extremes_;
   ContactSummary contacts_;
   ImpactRecord impact_;
+  bool robot_released_ = false;   // ReleaseRobot was called
   bool impulse_contact_ = false;  // the last step's ResolveBallImpact found an overlap
   int impulse_link_ = -1;         // ... on this Bullet link
   Eigen::Vector3d impulse_point_W_ = Eigen::Vector3d::Zero();
