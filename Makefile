@@ -5,7 +5,7 @@ BUILD      ?= build
 BUILD_TYPE ?= Release
 JOBS       ?= $(shell nproc)
 
-.PHONY: all deps configure build build-cli test experiments gate bench clean
+.PHONY: all deps configure build build-cli test experiments gate bench sanitize tsan clean
 
 all: build
 
@@ -41,5 +41,24 @@ gate: build-cli
 bench: build
 	@for b in $(BUILD)/bench/*_bench; do echo "== $$b"; $$b; done
 
+# AddressSanitizer + UndefinedBehaviorSanitizer: a separate build in build-sanitize, then every
+# test (docs/testing.md). Any report fails the run.
+SANITIZE_FLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+sanitize: deps
+	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
+	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" > build-sanitize.configure.log 2>&1 \
+	  || { cat build-sanitize.configure.log; exit 1; }
+	@cmake --build build-sanitize -j $(JOBS)
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --test-dir build-sanitize --output-on-failure -j $(JOBS)
+
+# ThreadSanitizer on the parallel trial runner: a 30-kick condition on 2 threads (build-tsan).
+tsan: deps
+	@cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="-fsanitize=thread" \
+	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" > build-tsan.configure.log 2>&1 \
+	  || { cat build-tsan.configure.log; exit 1; }
+	@cmake --build build-tsan -j $(JOBS) --target kickbench
+	@TSAN_OPTIONS=halt_on_error=1 build-tsan/kickbench kick --trials 30 --threads 2 --out build-tsan/tsan_kick
+
 clean:
-	rm -rf $(BUILD) $(BUILD).configure.log
+	rm -rf $(BUILD) $(BUILD).configure.log build-sanitize build-sanitize.configure.log build-tsan build-tsan.configure.log
