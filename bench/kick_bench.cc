@@ -1,13 +1,21 @@
-// Kick throughput (Release build): whole kick trials (fresh world, perturbations, the DMP kick
-// engine closed loop, until the ball rests), one trial per TBB task.
-//   BM_KickTrial          one trial per iteration on one thread: wall time per kick and the
-//                         real-time factor (simulated / wall seconds).
-//   BM_KickCondition/N    a 30-kick condition on N threads (the unit of the paper's tables):
-//                         wall time per condition, kicks per second, real-time factor.
-// The goal: a 30-kick condition in under 30 s of wall time on 2 cores.
+// Kick throughput and the gap to the physics limit (Release build; docs/performance.md):
+//   BM_KickTrial       one whole trial (fresh world, perturbations, the DMP kick engine closed
+//                      loop, until the ball rests) per iteration on one thread: wall time per
+//                      kick and the real-time factor (simulated / wall seconds).
+//   BM_BarePhysics     the same world (robot with its servos, ball, floor, same settings)
+//                      stepped with the recorded commands of one DMP kick: no controller, no
+//                      sensors read, no outcome extraction. Per physics step.
+//   BM_FullStack       the same kick as a trial (sensors, the kick engine: DMP, preview
+//                      balance, IK, ZMP estimator; outcome extraction). Per physics step.
+//   BM_Kicks/threads/fast_forward/kicks
+//                      kicks per second of the DMP left condition (seed 1) on 1 or 2 threads,
+//                      with and without the fast-forward, at 30, 120 and 480 kicks (linearity).
+// Run: build/bench/kick_bench --benchmark_format=json > kick.json (the context block holds the
+// machine and the date).
 #include <benchmark/benchmark.h>
 
 #include <memory>
+#include <vector>
 
 #include "engine/condition.h"
 #include "harness/trial.h"
@@ -55,19 +63,77 @@ void BM_KickTrial(benchmark::State& state) {
 }
 BENCHMARK(BM_KickTrial)->Unit(benchmark::kSecond)->UseRealTime()->MinTime(5.0);
 
-void BM_KickCondition(benchmark::State& state) {
-  const auto specs = Specs(30);
-  const auto factory = DmpKickFactory();
+// The commands of trial 0 (recorded once) and its simulated duration.
+struct Recording {
+  std::vector<Eigen::VectorXd> commands;
+  double sim_time_s = 0;
+};
+const Recording& Recorded() {
+  static const Recording r = [] {
+    Recording rec;
+    kb::harness::TrialSpec spec = Setup().Spec(DmpLeft(), 1, 0);
+    spec.world.fast_forward = false;  // every cycle's command
+    const kb::harness::TrialOutcome o = kb::harness::RunTrial(
+        Model(), spec, Setup().Factory(DmpLeft()),
+        [&](const kb::harness::SimWorld&, const kb::kickstack::Controller&, const kb::harness::SensorReading&,
+            const Eigen::VectorXd& command) { rec.commands.push_back(command); });
+    rec.sim_time_s = o.sim_time_s;
+    return rec;
+  }();
+  return r;
+}
+
+void BM_BarePhysics(benchmark::State& state) {
+  const Recording& rec = Recorded();
+  const kb::harness::TrialSpec spec = Setup().Spec(DmpLeft(), 1, 0);
+  int64_t steps = 0;
+  for (auto _ : state) {
+    kb::harness::SimWorld world(Model(), spec.world, spec.seed);
+    world.PlaceRobotStanding(Model().Pose("stand"));
+    world.PlaceBall(Eigen::Vector3d(spec.p_WBall.x(), spec.p_WBall.y(), spec.world.ball.radius));
+    for (const Eigen::VectorXd& c : rec.commands) world.StepControlCycle(c);
+    steps += static_cast<int64_t>(rec.commands.size()) * 10;
+  }
+  // Wall seconds per physics step (printed with an SI prefix: 150u is 150 us).
+  state.counters["s_per_physics_step"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_BarePhysics)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+
+void BM_FullStack(benchmark::State& state) {
+  const kb::harness::TrialSpec spec = Setup().Spec(DmpLeft(), 1, 0);
+  const auto factory = Setup().Factory(DmpLeft());
+  int64_t steps = 0;
+  kb::harness::TrialSpec full = spec;
+  full.world.fast_forward = false;  // every physics step with the robot, as the bare run
+  for (auto _ : state) {
+    const kb::harness::TrialOutcome o = kb::harness::RunTrial(Model(), full, factory);
+    steps += static_cast<int64_t>(std::lround(o.sim_time_s / spec.world.physics_step));
+  }
+  state.counters["s_per_physics_step"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FullStack)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+
+void BM_Kicks(benchmark::State& state) {
+  kb::engine::KickCondition c = DmpLeft();
+  c.world.fast_forward = state.range(1) != 0;
+  const auto specs = Setup().Specs(c, 1, static_cast<int>(state.range(2)));
+  const auto factory = Setup().Factory(c);
   double simulated = 0;
   for (auto _ : state) {
     for (const auto& o : kb::harness::RunTrials(Model(), specs, factory, static_cast<int>(state.range(0)))) {
       simulated += o.sim_time_s;
     }
   }
-  const double kicks = 30.0 * static_cast<double>(state.iterations());
+  const double kicks = static_cast<double>(specs.size()) * static_cast<double>(state.iterations());
   state.counters["kicks_per_s"] = benchmark::Counter(kicks, benchmark::Counter::kIsRate);
   state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_KickCondition)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Kicks)
+    ->ArgNames({"threads", "fast_forward", "kicks"})
+    ->Args({1, 0, 30})->Args({2, 0, 30})->Args({1, 1, 30})->Args({2, 1, 30})
+    ->Args({2, 1, 120})->Args({2, 1, 480})
+    ->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -355,17 +356,23 @@ TEST(EffectsTest, FootBallRestitutionSetsTheRebound) {
   EXPECT_NEAR(Rebound({Setting("foot_ball_restitution", {0.6})}, 1.0), 0.6, 1e-6);
 }
 
+// The robot standing in the stand pose (no ball, no noise) with `effects`, after `cycles`.
+std::unique_ptr<SimWorld> Standing(const EffectList& effects, int cycles) {
+  WorldConfig config;
+  config.sensor_noise = false;
+  config.with_ball = false;
+  auto world = std::make_unique<SimWorld>(DefaultModel(), WithEffects(effects, config), 1);
+  const Eigen::VectorXd stand = DefaultModel().Pose("stand");
+  world->PlaceRobotStanding(stand);
+  for (int k = 0; k < cycles; ++k) world->StepControlCycle(stand);
+  return world;
+}
+
 TEST(EffectsTest, TorsoMassAddsItsWeightToTheFloorForce) {
   const RobotModel& model = DefaultModel();
   const auto floor_force = [&](const EffectList& effects) {
-    WorldConfig config;
-    config.sensor_noise = false;
-    config.with_ball = false;
-    SimWorld world(model, WithEffects(effects, config), 1);
-    const Eigen::VectorXd stand = model.Pose("stand");
-    world.PlaceRobotStanding(stand);
-    for (int k = 0; k < 100; ++k) world.StepControlCycle(stand);
-    return std::pair(world.last_cycle_contacts().floor_normal_force, world.CenterOfMassFromBullet());
+    const auto world = Standing(effects, 100);
+    return std::pair(world->last_cycle_contacts().floor_normal_force, world->CenterOfMassFromBullet());
   };
   const auto [f0, com0] = floor_force({});
   const auto [f1, com1] = floor_force({Setting("torso_mass", {0.5, 0.04, 0.0, 0.0})});
@@ -377,19 +384,12 @@ TEST(EffectsTest, TorsoMassAddsItsWeightToTheFloorForce) {
 TEST(EffectsTest, FootFloorFrictionLetsAPushedRobotSlide) {
   // A 5 N push at the torso (a tenth of the weight) against mu = 0.05 (holds 2.6 N) and the
   // default 1.0.
-  const RobotModel& model = DefaultModel();
   const auto slide = [&](const EffectList& effects) {
-    WorldConfig config;
-    config.sensor_noise = false;
-    config.with_ball = false;
-    SimWorld world(model, WithEffects(effects, config), 1);
-    const Eigen::VectorXd stand = model.Pose("stand");
-    world.PlaceRobotStanding(stand);
-    for (int k = 0; k < 20; ++k) world.StepControlCycle(stand);
-    const Eigen::Vector3d p0 = world.robot_state().X_WT.translation();
-    world.SetExternalTorsoForce(Eigen::Vector3d(5.0, 0, 0));
-    for (int k = 0; k < 50; ++k) world.StepControlCycle(stand);
-    return (world.robot_state().X_WT.translation() - p0).x();
+    const auto world = Standing(effects, 20);
+    const Eigen::Vector3d p0 = world->robot_state().X_WT.translation();
+    world->SetExternalTorsoForce(Eigen::Vector3d(5.0, 0, 0));
+    for (int k = 0; k < 50; ++k) world->StepControlCycle(DefaultModel().Pose("stand"));
+    return (world->robot_state().X_WT.translation() - p0).x();
   };
   EXPECT_LT(std::abs(slide({})), 0.005);
   EXPECT_GT(slide({Setting("foot_floor_friction", {0.05})}), 0.02);
