@@ -188,6 +188,8 @@ std::string OverviewMarkdown(const fs::path& results, const OverviewOptions& opt
   if (fs::exists(results / "kick_identified_motor/kick.txt")) KickWithIdentifiedMotor(results, md);
   // The release gate on the physics (scripts/gate_demo.sh), when it was run.
   if (fs::exists(results / "gate_demo/summary.md")) md << "\n" << Read(results / "gate_demo/summary.md");
+  // Measured data replayed in simulation (scripts/replay_demo.sh), when it was run.
+  if (fs::exists(results / "replay_demo/summary.md")) md << "\n" << Read(results / "replay_demo/summary.md");
   return md.str();
 }
 
