@@ -128,7 +128,54 @@ Verdict ParseVerdict(const std::string& s) {
 
 std::string BinaryHash() { return ContentHash(ReadFileOrThrow("/proc/self/exe", "the running binary")); }
 
+// A gate suite's condition as the candidate runs it: with the --engine assignments.
+KickCondition CandidateCondition(const KickCondition& released, const std::vector<std::string>& engine) {
+  KickCondition c = released;
+  for (const std::string& a : engine) SetEngineParam("--engine", a, &c.engine);
+  return c;
+}
+
+class GateTrials : public TrialSource {
+ public:
+  GateTrials(const GateSpec& gate, const robot_model::RobotModel& model, const std::string& robot_sidecar,
+             const std::vector<std::string>& engine)
+      : gate_(gate), model_(model), robot_sidecar_(robot_sidecar), engine_(engine) {}
+  std::string Fingerprint() const override {
+    std::string engine;
+    for (const std::string& a : engine_) engine += a + '\n';
+    return json{{"gate_hash", gate_.hash}, {"manifest", SuiteManifest(gate_.suite, robot_sidecar_)}, {"engine", engine}}
+        .dump();
+  }
+  void Prepare() override {
+    setup_ = std::make_unique<KickSetup>(model_);
+    for (const SuiteCondition& sc : gate_.suite.conditions) {
+      const KickCondition c = CandidateCondition(sc.condition, engine_);
+      conditions_.emplace(c.name, std::make_pair(c, setup_->Factory(c)));
+    }
+  }
+  TrialRecipe Trial(const std::string& condition, int index) const override {
+    const auto it = conditions_.find(condition);
+    if (it == conditions_.end()) {
+      throw std::invalid_argument("gate " + gate_.path + ": expected a condition of its suite, got '" + condition + "'");
+    }
+    return {&model_, setup_->Spec(it->second.first, gate_.suite.seed, index), it->second.second};
+  }
+
+ private:
+  const GateSpec gate_;
+  const robot_model::RobotModel model_;
+  const std::string robot_sidecar_;
+  const std::vector<std::string> engine_;
+  std::unique_ptr<KickSetup> setup_;
+  std::map<std::string, std::pair<KickCondition, harness::ControllerFactory>> conditions_;
+};
+
 }  // namespace
+
+std::unique_ptr<TrialSource> GateTrialSource(const GateSpec& gate, const robot_model::RobotModel& model,
+                                             const std::string& robot_sidecar, const std::vector<std::string>& engine) {
+  return std::make_unique<GateTrials>(gate, model, robot_sidecar, engine);
+}
 
 GateSpec LoadGate(const std::string& path) {
   const std::string text = ReadFileOrThrow(path, "gate file");
@@ -258,8 +305,7 @@ nlohmann::json RunGate(const GateSpec& gate, const std::string& baseline_dir, co
   json conditions = json::array();
   Verdict overall = Verdict::kPass;
   for (const SuiteCondition& sc : gate.suite.conditions) {
-    KickCondition c = sc.condition;
-    for (const std::string& a : options.engine) SetEngineParam("--engine", a, &c.engine);
+    const KickCondition c = CandidateCondition(sc.condition, options.engine);
     const KickSample baseline = ReadKickSample((base / c.name).string());
     const GateMargins& m = gate.margins.at(c.name);
     Eigen::VectorXd all_distance, all_angle;

@@ -32,6 +32,7 @@
 #include "engine/compare.h"
 #include "engine/executor.h"
 #include "engine/suite.h"
+#include "engine/trial_source.h"
 #include "robot_model/robot_model.h"
 #include "stats/non_inferiority.h"
 
@@ -70,6 +71,13 @@ struct GateOptions {
 // gate.json's document; "verdict" is the overall one.
 nlohmann::json RunGate(const GateSpec& gate, const std::string& baseline_dir, const robot_model::RobotModel& model,
                        const GateOptions& options, const Executor& executor, std::ostream* log);
+
+// The trials RunGate (with the candidate's `engine` assignments) or WriteBaseline (`engine`
+// empty) runs, for a remote MPI rank: conditions by name, trial seeds from the gate suite's
+// seed. The fingerprint covers the gate file, its suite, the data files, the binary and
+// `engine`.
+std::unique_ptr<TrialSource> GateTrialSource(const GateSpec& gate, const robot_model::RobotModel& model,
+                                             const std::string& robot_sidecar, const std::vector<std::string>& engine);
 
 // Real-robot mode: measured kicks of the released and the new kick (unpaired, Welch), one look.
 nlohmann::json GateMeasured(const KickSample& released, const KickSample& candidate, const GateMargins& margins,

@@ -65,6 +65,65 @@ nlohmann::json SuiteManifest(const Suite& suite, const std::string& robot_sideca
   return manifest;
 }
 
+SuiteSetups::SuiteSetups(const Suite& suite, const robot_model::RobotModel& model)
+    : base_(suite.mirror_symmetric_robot ? &symmetric_.emplace(robot_model::MirrorSymmetricModel(model)) : &model) {
+  setups_[base_] = std::make_unique<KickSetup>(*base_);
+  for (const SuiteCondition& sc : suite.conditions) {
+    const KickCondition& c = sc.condition;
+    if (!c.robot_sidecar.empty() && !robots_.count(c.robot_sidecar)) {
+      robot_model::RobotModel loaded = robot_model::LoadRobotModel(c.robot_sidecar);
+      robots_[c.robot_sidecar] = std::make_unique<robot_model::RobotModel>(
+          suite.mirror_symmetric_robot ? robot_model::MirrorSymmetricModel(loaded) : loaded);
+      setups_[robots_[c.robot_sidecar].get()] = std::make_unique<KickSetup>(*robots_[c.robot_sidecar]);
+    }
+    setup(c).Resources(c);      // loads the key-frame file, builds the engine
+    ConditionWorld(c, this->model(c));  // the effects' joints exist in the model
+  }
+}
+
+const robot_model::RobotModel& SuiteSetups::model(const KickCondition& c) const {
+  return c.robot_sidecar.empty() ? *base_ : *robots_.at(c.robot_sidecar);
+}
+
+const KickSetup& SuiteSetups::setup(const KickCondition& c) const { return *setups_.at(&model(c)); }
+
+namespace {
+
+class SuiteTrials : public TrialSource {
+ public:
+  SuiteTrials(const Suite& suite, const robot_model::RobotModel& model, const std::string& robot_sidecar)
+      : suite_(suite), model_(model), robot_sidecar_(robot_sidecar) {}
+  std::string Fingerprint() const override { return SuiteManifest(suite_, robot_sidecar_).dump(); }
+  void Prepare() override {
+    setups_ = std::make_unique<SuiteSetups>(suite_, model_);
+    for (const SuiteCondition& sc : suite_.conditions) {
+      factories_[sc.condition.name] = {&sc.condition, setups_->setup(sc.condition).Factory(sc.condition)};
+    }
+  }
+  TrialRecipe Trial(const std::string& condition, int index) const override {
+    const auto it = factories_.find(condition);
+    if (it == factories_.end()) {
+      throw std::invalid_argument("suite " + suite_.path + ": expected a condition of the suite, got '" + condition + "'");
+    }
+    const KickCondition& c = *it->second.first;
+    return {&setups_->model(c), setups_->setup(c).Spec(c, suite_.seed, index), it->second.second};
+  }
+
+ private:
+  const Suite suite_;
+  const robot_model::RobotModel model_;
+  const std::string robot_sidecar_;
+  std::unique_ptr<SuiteSetups> setups_;
+  std::map<std::string, std::pair<const KickCondition*, harness::ControllerFactory>> factories_;
+};
+
+}  // namespace
+
+std::unique_ptr<TrialSource> SuiteTrialSource(const Suite& suite, const robot_model::RobotModel& model,
+                                              const std::string& robot_sidecar) {
+  return std::make_unique<SuiteTrials>(suite, model, robot_sidecar);
+}
+
 SuiteRunResult RunSuite(const Suite& suite, const robot_model::RobotModel& model, const SuiteRunOptions& o,
                         const Executor& executor, const std::function<void(const SuiteRunEvent&)>& events) {
   const auto emit = [&](SuiteRunEvent e) {
@@ -72,26 +131,8 @@ SuiteRunResult RunSuite(const Suite& suite, const robot_model::RobotModel& model
   };
   // Every robot and kick engine the conditions use, before anything is written (a file that
   // does not load is an input error of this run).
-  std::map<std::string, std::unique_ptr<robot_model::RobotModel>> robots;  // by sidecar
-  std::map<const robot_model::RobotModel*, std::unique_ptr<KickSetup>> setups;
-  std::optional<robot_model::RobotModel> symmetric;  // suite.mirror_symmetric_robot
-  const robot_model::RobotModel& base =
-      suite.mirror_symmetric_robot ? symmetric.emplace(robot_model::MirrorSymmetricModel(model)) : model;
-  setups[&base] = std::make_unique<KickSetup>(base);
-  const auto model_of = [&](const KickCondition& c) -> const robot_model::RobotModel& {
-    return c.robot_sidecar.empty() ? base : *robots.at(c.robot_sidecar);
-  };
-  for (const SuiteCondition& sc : suite.conditions) {
-    const KickCondition& c = sc.condition;
-    if (!c.robot_sidecar.empty() && !robots.count(c.robot_sidecar)) {
-      robot_model::RobotModel loaded = robot_model::LoadRobotModel(c.robot_sidecar);
-      robots[c.robot_sidecar] = std::make_unique<robot_model::RobotModel>(
-          suite.mirror_symmetric_robot ? robot_model::MirrorSymmetricModel(loaded) : loaded);
-      setups[robots[c.robot_sidecar].get()] = std::make_unique<KickSetup>(*robots[c.robot_sidecar]);
-    }
-    setups.at(&model_of(c))->Resources(c);  // loads the key-frame file, builds the engine
-    ConditionWorld(c, model_of(c));          // the effects' joints exist in the model
-  }
+  const SuiteSetups setups(suite, model);
+  const robot_model::RobotModel& base = setups.base();
 
   fs::path out = fs::path(o.out.empty() ? "results/" + suite.name : o.out).lexically_normal();
   if (out.filename().empty()) out = out.parent_path();
@@ -150,8 +191,8 @@ SuiteRunResult RunSuite(const Suite& suite, const robot_model::RobotModel& model
       e.condition_s = e.elapsed_s - t0;
       emit(e);
     };
-    const robot_model::RobotModel& m = model_of(c.condition);
-    const KickSetup& setup = *setups.at(&m);
+    const robot_model::RobotModel& m = setups.model(c.condition);
+    const KickSetup& setup = setups.setup(c.condition);
     const auto outcomes = RunCondition(m, setup, c.condition, suite.trials, suite.seed, executor, progress);
     WriteConditionResults(dir.string(), c.condition, outcomes, context);
     if (c.trace) WriteKickTrace(m, setup, c.condition, setup.Spec(c.condition, suite.seed, 0), dir.string());

@@ -12,13 +12,18 @@
 #pragma once
 
 #include <functional>
+#include <map>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "engine/condition.h"
 #include "engine/executor.h"
 #include "engine/suite.h"
+#include "engine/trial_source.h"
 #include "robot_model/robot_model.h"
 
 namespace kickbench::engine {
@@ -51,6 +56,31 @@ struct SuiteRunResult {
 // The manifest of a run: what the results depend on besides the suite (this binary and the
 // data files read at run time: the robot description, the key-frame kick).
 nlohmann::json SuiteManifest(const Suite& suite, const std::string& robot_sidecar);
+
+// The robots and kick setups of a suite's conditions, loaded once: the run's model (its
+// mirror-symmetric copy when the suite asks for one) and the robots of conditions with their
+// own, each with its KickSetup, and every condition's kick-engine resources built. Throws
+// std::invalid_argument for a file that does not load. Keeps references to `model`.
+class SuiteSetups {
+ public:
+  SuiteSetups(const Suite& suite, const robot_model::RobotModel& model);
+  SuiteSetups(const SuiteSetups&) = delete;
+  SuiteSetups& operator=(const SuiteSetups&) = delete;
+  const robot_model::RobotModel& base() const { return *base_; }  // the robot of conditions without their own
+  const robot_model::RobotModel& model(const KickCondition& c) const;
+  const KickSetup& setup(const KickCondition& c) const;
+
+ private:
+  std::optional<robot_model::RobotModel> symmetric_;  // suite.mirror_symmetric_robot
+  const robot_model::RobotModel* base_ = nullptr;
+  std::map<std::string, std::unique_ptr<robot_model::RobotModel>> robots_;  // by sidecar
+  std::map<const robot_model::RobotModel*, std::unique_ptr<KickSetup>> setups_;
+};
+
+// The trials of `suite` as RunSuite builds them (conditions by name, trial seeds from the
+// suite's seed), for a remote MPI rank; the fingerprint is SuiteManifest's.
+std::unique_ptr<TrialSource> SuiteTrialSource(const Suite& suite, const robot_model::RobotModel& model,
+                                              const std::string& robot_sidecar);
 
 // Runs (or resumes) `suite` on `model` (its mirror-symmetric copy when the suite asks for
 // one; conditions with their own robot load it) with `executor`. Throws std::invalid_argument for
