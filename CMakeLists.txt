@@ -27,6 +27,14 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+# Optional: the MPI executor (engine/mpi/, `--mpi`; docs/mpi.md) when OpenMPI is installed.
+set(MPI_CXX_SKIP_MPICXX TRUE)  # the C API only, no MPI-2 C++ bindings
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  message(STATUS "MPI ${MPI_CXX_VERSION} found: kickbench --mpi is built; mpiexec ${MPIEXEC_EXECUTABLE}")
+else()
+  message(STATUS "MPI not found: kickbench --mpi refuses (install libopenmpi-dev openmpi-bin)")
+endif()
 
 # Where the binaries find the robot description and other data at run time unless told
 # otherwise (--robot, KICKBENCH_DATA_DIR). The project never reads ../shared at run time.

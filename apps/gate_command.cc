@@ -16,6 +16,7 @@
 #include "apps/command.h"
 #include "apps/output.h"
 #include "engine/gate.h"
+#include "engine/mpi/mpi_executor.h"
 
 namespace kickbench::apps {
 namespace {
@@ -23,12 +24,12 @@ namespace {
 struct GateCommandOptions {
   std::string gate = "experiments/gate/gate.toml", baseline = "results/baseline", out = "results/gate";
   std::string baseline_csv, candidate_csv, robot;
-  bool update_baseline = false, json = false;
+  bool update_baseline = false, json = false, mpi = false;
   int threads = 0;
   engine::GateOptions run;
 };
 
-int RunGateCommand(const GateCommandOptions& o) {
+int RunGateCommand(const GateCommandOptions& o, const engine::Executor& executor) {
   CheckThreadsOption(o.threads);
   const engine::GateSpec gate = engine::LoadGate(o.gate);
   if (o.baseline_csv.empty() != o.candidate_csv.empty()) {
@@ -41,7 +42,6 @@ int RunGateCommand(const GateCommandOptions& o) {
   } else {
     WarnIfNotRelease();
     const robot_model::RobotModel model = LoadRobotOption(o.robot);
-    const engine::ThreadExecutor executor(o.threads);
     if (o.update_baseline) {
       const nlohmann::json manifest = engine::WriteBaseline(gate, model, o.baseline, executor, &std::cerr);
       std::printf("wrote baseline %s: %d kicks per condition, code %s, suite hash %s\n", o.baseline.c_str(),
@@ -57,6 +57,17 @@ int RunGateCommand(const GateCommandOptions& o) {
   WriteFileAtomically(o.out + "/gate.md", md);
   std::cout << (o.json ? result.dump(2) + "\n" : md);
   return engine::GateExitStatus(engine::GateVerdict(result));
+}
+
+// --mpi: rank 0 runs the gate, the other ranks its kicks (engine/mpi/mpi_executor.h).
+int RunGateCommand(const GateCommandOptions& o) {
+  if (!o.mpi) return RunGateCommand(o, engine::ThreadExecutor(o.threads));
+  return engine::RunDistributed(
+      {.threads = o.threads}, [&](const engine::Executor& executor) { return RunGateCommand(o, executor); }, [&] {
+        const std::vector<std::string> engine = o.update_baseline ? std::vector<std::string>{} : o.run.engine;
+        return engine::GateTrialSource(engine::LoadGate(o.gate), LoadRobotOption(o.robot), RobotSidecarPath(o.robot),
+                                       engine);
+      });
 }
 
 }  // namespace
@@ -75,6 +86,8 @@ void RegisterGateCommand(CLI::App& app, CommandRegistry& registry) {
   cmd->add_option("--out", o->out, "where gate.md, gate.json and the figure go")->capture_default_str();
   cmd->add_option("--threads", o->threads, "worker threads (0: all cores)")->capture_default_str();
   cmd->add_flag("--json", o->json, "print gate.json instead of the table");
+  cmd->add_flag("--mpi", o->mpi, "run the kicks under MPI (mpirun/srun; every rank with the same options, "
+                                 "--threads per rank); rank 0 writes (docs/mpi.md)");
   AddRobotOption(cmd, &o->robot);
   registry.Add(cmd, [o] { return RunGateCommand(*o); });
 }

@@ -16,6 +16,7 @@
 
 #include "apps/command.h"
 #include "apps/output.h"
+#include "engine/mpi/mpi_executor.h"
 #include "engine/results.h"
 #include "engine/runner.h"
 #include "engine/suite.h"
@@ -30,6 +31,7 @@ struct RunOptions {
   bool restart = false;
   bool json = false;
   bool dry_run = false;
+  bool mpi = false;
   std::string robot;
 };
 
@@ -68,7 +70,7 @@ std::string Clock(double seconds) {
   return buf;
 }
 
-int RunSuiteCommand(const RunOptions& o) {
+int RunSuiteCommand(const RunOptions& o, const engine::Executor& executor) {
   const engine::Suite suite = engine::LoadSuite(o.suite);  // every input error before anything is written
   CheckThreadsOption(o.threads);
   if (o.dry_run) {
@@ -111,7 +113,7 @@ int RunSuiteCommand(const RunOptions& o) {
         break;
     }
   };
-  const engine::SuiteRunResult r = engine::RunSuite(suite, model, options, engine::ThreadExecutor(o.threads), events);
+  const engine::SuiteRunResult r = engine::RunSuite(suite, model, options, executor, events);
   if (o.json) {
     std::cout << r.doc.dump(2) << "\n";
     return 0;
@@ -130,6 +132,14 @@ int RunSuiteCommand(const RunOptions& o) {
   return 0;
 }
 
+// --mpi: rank 0 runs the suite, the other ranks its trials (engine/mpi/mpi_executor.h).
+int RunSuiteCommand(const RunOptions& o) {
+  if (!o.mpi) return RunSuiteCommand(o, engine::ThreadExecutor(o.threads));
+  return engine::RunDistributed(
+      {.threads = o.threads}, [&](const engine::Executor& executor) { return RunSuiteCommand(o, executor); },
+      [&] { return engine::SuiteTrialSource(engine::LoadSuite(o.suite), LoadRobotOption(o.robot), RobotSidecarPath(o.robot)); });
+}
+
 }  // namespace
 
 void RegisterRunCommand(CLI::App& app, CommandRegistry& registry) {
@@ -141,6 +151,8 @@ void RegisterRunCommand(CLI::App& app, CommandRegistry& registry) {
   run->add_flag("--restart", o->restart, "Discard an unfinished earlier run instead of resuming it");
   run->add_flag("--json", o->json, "Print summary.json on stdout");
   run->add_flag("--dry-run", o->dry_run, "Validate the suite and print what it would run; run nothing");
+  run->add_flag("--mpi", o->mpi, "Run under MPI (mpirun/srun; every rank with the same options, --threads per rank); "
+                                  "rank 0 writes the results (docs/mpi.md)");
   AddRobotOption(run, &o->robot);
   registry.Add(run, [o] { return RunSuiteCommand(*o); });
 }

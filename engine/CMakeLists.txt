@@ -7,3 +7,5 @@ kickbench_library(kb_engine PUBLIC kb_harness kb_stats kb_plotting nlohmann_json
 # Only the context block carries the version, so a new commit rebuilds one file.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/files.cc PROPERTIES COMPILE_DEFINITIONS
   "KICKBENCH_VERSION=\"${KICKBENCH_GIT_VERSION}\";KICKBENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
+# The MPI executor, a library of its own (engine/mpi/CMakeLists.txt).
+add_subdirectory(mpi)

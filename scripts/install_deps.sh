@@ -10,6 +10,7 @@ packages=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   liburdfdom-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libceres-dev gnuplot-nox
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

@@ -22,7 +22,13 @@ kickbench_test_folder(harness kb_harness)
 kickbench_test_folder(engine kb_engine)
 kickbench_test_folder(apps kb_harness kb_stats nlohmann_json::nlohmann_json)
 
-# The command-line tests run the real binary.
+# The command-line tests run the real binary; the MPI ones (mpi_cli_test.cc) with mpirun when
+# the build has MPI, and skip otherwise.
 if(TARGET apps_tests)
   add_dependencies(apps_tests kickbench)
+  if(MPI_CXX_FOUND)
+    target_compile_definitions(apps_tests PRIVATE KICKBENCH_HAVE_MPI=1 KICKBENCH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  else()
+    target_compile_definitions(apps_tests PRIVATE KICKBENCH_HAVE_MPI=0 KICKBENCH_MPIEXEC="")
+  endif()
 endif()

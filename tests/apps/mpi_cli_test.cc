@@ -1,0 +1,271 @@
+// `--mpi` (engine/mpi/mpi_executor.h, docs/mpi.md) with the real mpirun: a small suite and a
+// gate run under `mpirun -np 2 --oversubscribe` write files byte-identical to single-process
+// runs with 1 and 2 threads; a rank killed with SIGKILL mid-run ends the job within a minute
+// with one line from kickbench, and a rerun with another rank count resumes to byte-identical
+// files; a rank that falls silent (SIGSTOP) ends the job after the timeout; bad input is one
+// line and exit 2, whatever the rank count. Skipped when the build has no MPI.
+#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/apps/cli_test_util.h"
+
+extern char** environ;
+
+namespace kickbench::apps {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::ReadAll;
+using testing::RunResult;
+
+// Two conditions of four short kicks (key-frame kicks, one each side).
+const char* kSuite = R"([suite]
+name = "mpi_small"
+trials = 4
+seed = 11
+
+[[conditions]]
+name = "first"
+kick = "keyframe"
+leg = "left"
+
+[[conditions]]
+name = "second"
+kick = "keyframe"
+leg = "right"
+)";
+
+// Every file of a results directory, by path relative to it, with its bytes; summary.json
+// without its context block (date, host, code version).
+std::map<std::string, std::string> Files(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const std::string name = fs::relative(e.path(), dir).string();
+    std::string bytes = ReadAll(e.path());
+    if (e.path().filename() == "summary.json") {
+      nlohmann::json j = nlohmann::json::parse(bytes);
+      j.erase("context");
+      bytes = j.dump();
+    }
+    files[name] = bytes;
+  }
+  return files;
+}
+
+class MpiCliTest : public testing::CliTest {
+ protected:
+  void SetUp() override {
+    if (!KICKBENCH_HAVE_MPI) GTEST_SKIP() << "this build has no MPI";
+    testing::CliTest::SetUp();
+    ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);  // tests and CI run as root
+    ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+    suite_ = Write("mpi_small.toml", kSuite);
+  }
+
+  // mpirun's own options: quiet (its notes would add lines), any number of ranks on this
+  // machine's cores, no binding (a rank's threads may use every core).
+  std::vector<std::string> Mpirun(int ranks) const {
+    return {KICKBENCH_MPIEXEC, "-q", "-np", std::to_string(ranks), "--oversubscribe", "--bind-to", "none",
+            testing::Binary()};
+  }
+
+  RunResult RunMpi(int ranks, const std::string& args) {
+    std::string command;
+    for (const std::string& a : Mpirun(ranks)) command += "'" + a + "' ";
+    const fs::path out = dir_ / "mpi_stdout.txt", err = dir_ / "mpi_stderr.txt";
+    command += args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
+    const int status = std::system(command.c_str());
+    RunResult r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = ReadAll(out);
+    r.err = ReadAll(err);
+    return r;
+  }
+
+  // Starts `mpirun ... kickbench ARGS` with stderr into `err`; returns mpirun's pid.
+  pid_t Spawn(int ranks, const std::vector<std::string>& args, const fs::path& err) {
+    std::vector<std::string> all = Mpirun(ranks);
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    pid_t pid = 0;
+    EXPECT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&actions);
+    return pid;
+  }
+
+  // The pid of MPI rank `rank` among mpirun `parent`'s children (0 if none).
+  static pid_t RankPid(pid_t parent, int rank) {
+    const std::string wanted = "OMPI_COMM_WORLD_RANK=" + std::to_string(rank);
+    for (const auto& e : fs::directory_iterator("/proc")) {
+      const std::string name = e.path().filename().string();
+      if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+      const std::string stat = ReadAll(e.path() / "stat");
+      const size_t close = stat.rfind(')');
+      if (close == std::string::npos) continue;
+      int ppid = 0;
+      char state = 0;
+      if (std::sscanf(stat.c_str() + close + 1, " %c %d", &state, &ppid) != 2 || ppid != parent) continue;
+      std::string env = ReadAll(e.path() / "environ");
+      std::replace(env.begin(), env.end(), '\0', '\n');
+      if (("\n" + env).find("\n" + wanted + "\n") != std::string::npos) return std::stoi(name);
+    }
+    return 0;
+  }
+
+  // Waits until `marker` exists (at most two minutes).
+  static bool WaitFor(const fs::path& marker) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (!fs::exists(marker)) {
+      if (std::chrono::steady_clock::now() > deadline) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return true;
+  }
+
+  std::string suite_;
+};
+
+TEST_F(MpiCliTest, TwoRanksWriteTheFilesOfOneProcess) {
+  const fs::path one = dir_ / "threads1", two = dir_ / "threads2", mpi = dir_ / "mpi";
+  const RunResult a = Run("run '" + suite_ + "' --threads 1 --out '" + one.string() + "'");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const RunResult b = Run("run '" + suite_ + "' --threads 2 --out '" + two.string() + "'");
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const RunResult m = RunMpi(2, "run '" + suite_ + "' --mpi --threads 1 --out '" + mpi.string() + "'");
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+
+  const std::string trials = ReadAll(one / "trials.csv");
+  EXPECT_EQ(std::count(trials.begin(), trials.end(), '\n'), 9) << trials;  // header + 2 x 4 kicks
+  EXPECT_EQ(trials, ReadAll(two / "trials.csv"));
+  EXPECT_EQ(trials, ReadAll(mpi / "trials.csv"));
+  // Every file, not just trials.csv: the same names, the same bytes (summary.json but for its
+  // context block); nothing else written by the other rank.
+  EXPECT_EQ(Files(one), Files(mpi));
+  // Rank 0's lines only: each condition's note once, as a single process prints it.
+  EXPECT_EQ(std::count(m.err.begin(), m.err.end(), '\n'), std::count(a.err.begin(), a.err.end(), '\n')) << m.err;
+  EXPECT_THAT(m.out, HasSubstr("wrote " + mpi.string()));
+}
+
+TEST_F(MpiCliTest, GateUnderMpiDecidesAsOneProcess) {
+  Write("gate_suite.toml", "[suite]\nname = \"g\"\ntrials = 4\nseed = 3\n[[conditions]]\n"
+                           "name = \"kf\"\nkick = \"keyframe\"\nleg = \"left\"\n");
+  const std::string gate = Write("gate.toml", "[gate]\nsuite = \"gate_suite.toml\"\nstages = [4, 6]\n");
+  const fs::path single = dir_ / "base1", mpi = dir_ / "base_mpi";
+  ASSERT_EQ(Run("gate --gate '" + gate + "' --update-baseline --threads 2 --baseline '" + single.string() + "'")
+                .exit_code, 0);
+  const RunResult u = RunMpi(2, "gate --mpi --gate '" + gate + "' --update-baseline --threads 1 --baseline '" +
+                                    mpi.string() + "'");
+  ASSERT_EQ(u.exit_code, 0) << u.err;
+  EXPECT_EQ(ReadAll(single / "kf" / "trials.csv"), ReadAll(mpi / "kf" / "trials.csv"));
+
+  // The candidate, a longer settle phase, against the single process's baseline.
+  const std::string candidate = " --engine settle_duration_s=0.8 --baseline '" + single.string() + "' --json";
+  const RunResult g1 = Run("gate --gate '" + gate + "' --threads 2 --out '" + (dir_ / "g1").string() + "'" + candidate);
+  const RunResult g2 = RunMpi(3, "gate --mpi --gate '" + gate + "' --threads 1 --out '" + (dir_ / "g2").string() +
+                                     "'" + candidate);
+  EXPECT_EQ(g2.exit_code, g1.exit_code) << g2.err;
+  ASSERT_FALSE(g1.out.empty()) << g1.err;
+  nlohmann::json j1 = nlohmann::json::parse(g1.out), j2 = nlohmann::json::parse(g2.out);
+  EXPECT_EQ(j1["conditions"], j2["conditions"]);
+  EXPECT_EQ(j1["verdict"], j2["verdict"]);
+}
+
+TEST_F(MpiCliTest, BadInputIsOneLineAndExitTwo) {
+  const fs::path out = dir_ / "out";
+  const std::string bad = Write("bad.toml", "[suite]\nname = \"x\"\ntrials = -3\nseed = 1\n");
+  for (int ranks : {1, 2}) {
+    const RunResult r = RunMpi(ranks, "run '" + bad + "' --mpi --out '" + out.string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("key 'suite.trials'"));
+    const RunResult t = RunMpi(ranks, "run '" + suite_ + "' --mpi --threads -1 --out '" + out.string() + "'");
+    EXPECT_EQ(t.exit_code, 2) << t.err;
+    EXPECT_EQ(std::count(t.err.begin(), t.err.end(), '\n'), 1) << t.err;
+    EXPECT_THAT(t.err, HasSubstr("option --threads"));
+  }
+  EXPECT_FALSE(fs::exists(out));
+  ::setenv("KICKBENCH_MPI_TIMEOUT_S", "soon", 1);
+  const RunResult e = RunMpi(2, "run '" + suite_ + "' --mpi --out '" + out.string() + "'");
+  ::unsetenv("KICKBENCH_MPI_TIMEOUT_S");
+  EXPECT_EQ(e.exit_code, 2) << e.err;
+  EXPECT_EQ(std::count(e.err.begin(), e.err.end(), '\n'), 1) << e.err;
+  EXPECT_THAT(e.err, HasSubstr("KICKBENCH_MPI_TIMEOUT_S"));
+}
+
+TEST_F(MpiCliTest, AKilledRankEndsTheJobAndAnotherRankCountResumes) {
+  const fs::path whole = dir_ / "whole", resumed = dir_ / "resumed", staging = dir_ / ".resumed.partial";
+  ASSERT_EQ(Run("run '" + suite_ + "' --threads 2 --out '" + whole.string() + "'").exit_code, 0);
+
+  const fs::path err = dir_ / "killed_stderr.txt";
+  const pid_t mpirun = Spawn(2, {"run", suite_, "--mpi", "--threads", "1", "--out", resumed.string()}, err);
+  ASSERT_TRUE(WaitFor(staging / "first" / ".complete"));
+  const pid_t rank1 = RankPid(mpirun, 1);
+  ASSERT_GT(rank1, 0) << "rank 1 not found among mpirun's children";
+  ::kill(rank1, SIGKILL);
+  const auto killed = std::chrono::steady_clock::now();
+  int status = 0;
+  ::waitpid(mpirun, &status, 0);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  std::printf("the job ended %.2f s after rank 1 was killed\n", seconds);
+  EXPECT_LT(seconds, 60.0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_NE(WEXITSTATUS(status), 0);
+  const std::string message = ReadAll(err);
+  EXPECT_THAT(message, HasSubstr("kickbench: the MPI job was ended")) << message;
+  EXPECT_FALSE(fs::exists(resumed)) << "an unfinished run must not look complete";
+  ASSERT_TRUE(fs::exists(staging / "first" / "trials.csv"));
+
+  // Three ranks now: the first condition is kept, the second run, the files the whole run's.
+  const RunResult again = RunMpi(3, "run '" + suite_ + "' --mpi --threads 1 --out '" + resumed.string() + "'");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_THAT(again.err, HasSubstr("first: done in an earlier run, kept"));
+  EXPECT_FALSE(fs::exists(staging));
+  EXPECT_EQ(ReadAll(whole / "trials.csv"), ReadAll(resumed / "trials.csv"));
+  EXPECT_EQ(Files(whole), Files(resumed));
+}
+
+TEST_F(MpiCliTest, ASilentRankEndsTheJobAfterTheTimeout) {
+  const fs::path out = dir_ / "out";
+  ::setenv("KICKBENCH_MPI_TIMEOUT_S", "3", 1);
+  const fs::path err = dir_ / "silent_stderr.txt";
+  const pid_t mpirun = Spawn(2, {"run", suite_, "--mpi", "--threads", "1", "--out", out.string()}, err);
+  ::unsetenv("KICKBENCH_MPI_TIMEOUT_S");
+  // Mid-run: rank 0 has staged its manifest, so every rank is past MPI_Init.
+  ASSERT_TRUE(WaitFor(dir_ / ".out.partial" / "manifest.json"));
+  const pid_t rank1 = RankPid(mpirun, 1);
+  ASSERT_GT(rank1, 0);
+  ::kill(rank1, SIGSTOP);  // alive, but silent: no keep-alive, no results
+  const auto stopped = std::chrono::steady_clock::now();
+  int status = 0;
+  ::waitpid(mpirun, &status, 0);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped).count();
+  std::printf("the job ended %.2f s after rank 1 fell silent (timeout 3 s)\n", seconds);
+  ::kill(rank1, SIGKILL);  // if mpirun left it
+  EXPECT_LT(seconds, 60.0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_NE(WEXITSTATUS(status), 0);
+  EXPECT_THAT(ReadAll(err), HasSubstr("kickbench: MPI rank 1 has sent nothing for 3 s")) << ReadAll(err);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace kickbench::apps
