@@ -4,7 +4,8 @@
 # oversubscribed 4x1 (every configuration REPEATS times, interleaved, so that drift of a shared
 # machine spreads over all), the median of each; and the MPI overhead per trial, the median of
 # what the worker ranks measure between two trials (KICKBENCH_MPI_STATS=1). Checks nothing:
-# writes OUT/scaling.csv (every run) and OUT/scaling.md (the medians).
+# writes OUT/scaling.csv (every run: wall and CPU seconds of all processes) and OUT/scaling.md
+# (the medians).
 #   scripts/mpi_scaling.sh [BUILD] [OUT] [REPEATS] [KICKS]   (default build results/mpi_scaling 3 16)
 set -euo pipefail
 BUILD=${1:-build}
@@ -41,28 +42,28 @@ kicks=$((2 * KICKS))
 
 mpi=("$MPIRUN" -q --bind-to none)
 configs=("single 1x1" "single 1x2" "mpirun 1x2" "mpirun 2x1" "mpirun 4x1")
-run() {  # run CONFIG REPEAT: prints wall seconds; the MPI ranks' statistics into OUT/stats_*.txt
+run() {  # run CONFIG REPEAT: prints "wall_s cpu_s"; the MPI ranks' statistics into OUT/stats_*.txt
   local kind=${1% *} shape=${1#* } ranks threads
   ranks=${shape%x*}; threads=${shape#*x}
   local dir="$OUT/run_${kind}_${shape}" log="$OUT/stats_${kind}_${shape}_$2.txt"
-  local t0 t1
-  t0=$(date +%s.%N)
+  # Wall and CPU (user + system of every process the command waited for, all ranks).
+  local timing=(/usr/bin/time -f "%e %U %S" -o "$OUT/time.txt")
   if [ "$kind" = single ]; then
-    "$BIN" run "$suite" --threads "$threads" --restart --out "$dir" >/dev/null 2>"$log"
+    "${timing[@]}" "$BIN" run "$suite" --threads "$threads" --restart --out "$dir" >/dev/null 2>"$log"
   else
-    KICKBENCH_MPI_STATS=1 "${mpi[@]}" -np "$ranks" --oversubscribe "$BIN" run "$suite" --mpi --threads "$threads" \
-      --restart --out "$dir" >/dev/null 2>"$log"
+    KICKBENCH_MPI_STATS=1 "${timing[@]}" "${mpi[@]}" -np "$ranks" --oversubscribe "$BIN" run "$suite" --mpi \
+      --threads "$threads" --restart --out "$dir" >/dev/null 2>"$log"
   fi
-  t1=$(date +%s.%N)
-  echo "$t0 $t1" | awk '{ printf "%.3f", $2 - $1 }'
+  awk '{ printf "%.3f %.3f\n", $1, $2 + $3 }' "$OUT/time.txt"
 }
 
-echo "config,repeat,kicks,wall_s,kicks_per_s" > "$OUT/scaling.csv"
+echo "config,repeat,kicks,wall_s,cpu_s,kicks_per_s,cpu_s_per_kick" > "$OUT/scaling.csv"
 for r in $(seq 1 "$REPEATS"); do
   for c in "${configs[@]}"; do
-    wall=$(run "$c" "$r")
-    echo "$c,$r,$kicks,$wall" | awk -F, '{ printf "%s,%s,%s,%s,%.4f\n", $1, $2, $3, $4, $3 / $4 }' >> "$OUT/scaling.csv"
-    echo "mpi_scaling: repeat $r, $c: $wall s" >&2
+    read -r wall cpu < <(run "$c" "$r")
+    echo "$c,$r,$kicks,$wall,$cpu" | awk -F, '{ printf "%s,%s,%s,%s,%s,%.4f,%.4f\n", $1, $2, $3, $4, $5, $3 / $4, $5 / $3 }' \
+      >> "$OUT/scaling.csv"
+    echo "mpi_scaling: repeat $r, $c: $wall s wall, $cpu s CPU" >&2
   done
 done
 # Every configuration's files must be the single process's (nothing faster counts otherwise).
@@ -73,14 +74,16 @@ done
 
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 {
-  echo "| ranks x threads | runs | median kicks/s | min | max | relative to 1x2 (one process) |"
-  echo "|---|---:|---:|---:|---:|---:|"
-  base=$(awk -F, '$1 == "single 1x2" { print $5 }' "$OUT/scaling.csv" | median)
+  echo "| ranks x threads | runs | median kicks/s | min | max | relative to 1x2 (one process) | median CPU s per kick |"
+  echo "|---|---:|---:|---:|---:|---:|---:|"
+  base=$(awk -F, '$1 == "single 1x2" { print $6 }' "$OUT/scaling.csv" | median)
   for c in "${configs[@]}"; do
-    vals=$(awk -F, -v c="$c" '$1 == c { print $5 }' "$OUT/scaling.csv")
+    vals=$(awk -F, -v c="$c" '$1 == c { print $6 }' "$OUT/scaling.csv")
     m=$(echo "$vals" | median)
     lo=$(echo "$vals" | sort -g | head -1); hi=$(echo "$vals" | sort -g | tail -1)
-    echo "$c $m $lo $hi $base $REPEATS" | awk '{ printf "| %s %s | %d | %.3f | %.3f | %.3f | %.1f %% |\n", $1, $2, $7, $3, $4, $5, 100 * $3 / $6 }'
+    cpu=$(awk -F, -v c="$c" '$1 == c { print $7 }' "$OUT/scaling.csv" | median)
+    echo "$c $m $lo $hi $base $REPEATS $cpu" |
+      awk '{ printf "| %s %s | %d | %.3f | %.3f | %.3f | %.1f %% | %.3f |\n", $1, $2, $7, $3, $4, $5, 100 * $3 / $6, $8 }'
   done
   echo
   echo "MPI overhead per trial (a worker thread's wait between two trials of one condition; median over runs):"

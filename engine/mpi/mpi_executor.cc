@@ -47,7 +47,18 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr auto kAliveEvery = std::chrono::seconds(2);
+// MPI has no wait that both sleeps and wakes on a message (OpenMPI's blocking calls spin), so
+// the thread that makes the MPI calls polls: rank 0 every 0.5 ms after a message, backing off to
+// every 2 ms while nothing comes (polling every 0.5 ms throughout took 12 % more CPU than one
+// process, from the trials); a worker every 0.5 ms while a thread of its waits for its next
+// trial, and otherwise sleeps until a trial ends (or 5 ms, for rank 0's keep-alive and stop).
 constexpr auto kPollEvery = std::chrono::microseconds(500);
+constexpr auto kPollIdle = std::chrono::microseconds(2000);
+constexpr auto kWorkerIdle = std::chrono::microseconds(5000);
+
+std::chrono::microseconds Backoff(std::chrono::microseconds interval, bool busy) {
+  return busy ? kPollEvery : std::min(2 * interval, kPollIdle);
+}
 
 enum Tag : int { kHello = 1, kRequest, kWork, kResult, kAlive, kStop, kStopAck };
 
@@ -423,6 +434,7 @@ void LeadExecutor::Serve() {
   const auto timeout = std::chrono::duration<double>(timeout_s_);
   auto last_alive = Clock::now();
   bool stop_sent = false;
+  std::chrono::microseconds interval = kPollEvery;
   for (;;) {
     bool busy = false;
     while (std::optional<Message> m = link.Poll()) {
@@ -451,7 +463,8 @@ void LeadExecutor::Serve() {
       for (size_t r = 1; r < s.workers.size(); ++r) link.Send(static_cast<int>(r), kAlive, "");
       last_alive = now;
     }
-    if (!busy) s.wake.wait_for(lock, kPollEvery);
+    interval = Backoff(interval, busy);
+    if (!busy) s.wake.wait_for(lock, interval);  // a new job or a stop wakes it at once
   }
 }
 
@@ -657,12 +670,14 @@ void ServeTrials(const std::function<std::unique_ptr<TrialSource>()>& make_sourc
     }
     if (!busy) {
       if (pool) {
-        for (std::string& r : pool->Results(kPollEvery)) {
+        // All threads busy: nothing to poll for but a stop; a finished trial wakes it at once.
+        const bool waiting = in_flight < threads;
+        for (std::string& r : pool->Results(waiting ? kPollEvery : kWorkerIdle)) {
           link.Send(0, kResult, std::move(r));
           --in_flight;
         }
       } else {
-        std::this_thread::sleep_for(kPollEvery);
+        std::this_thread::sleep_for(kWorkerIdle);
       }
     }
   }
