@@ -36,6 +36,24 @@ inline std::string Binary() {
   return env != nullptr && *env != '\0' ? env : KICKBENCH_BINARY;
 }
 
+// Starts the program argv[0] (a path) with `argv`, stdin and stdout on /dev/null and stderr into
+// `err` (empty: /dev/null); returns its pid, or 0 if it could not be started.
+inline pid_t SpawnProcess(std::vector<std::string> argv, const std::filesystem::path& err = {}) {
+  std::vector<char*> args;
+  for (auto& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, err.empty() ? "/dev/null" : err.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return spawned == 0 ? pid : 0;
+}
+
 inline std::string ReadAll(const std::filesystem::path& path) {
   std::ifstream in(path);
   std::stringstream s;
@@ -89,16 +107,8 @@ class CliTest : public ::testing::Test {
   bool RunKilledWhen(const std::vector<std::string>& args, const std::filesystem::path& marker) {
     std::vector<std::string> all = {Binary()};
     all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-    pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, all[0].c_str(), &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (spawned != 0) return false;
+    const pid_t pid = SpawnProcess(all);
+    if (pid == 0) return false;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     while (!std::filesystem::exists(marker) && std::chrono::steady_clock::now() < deadline) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
