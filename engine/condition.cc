@@ -119,6 +119,13 @@ harness::TrialSpec MakeSpec(const kickstack::KickEngineResources& resources, con
 
 }  // namespace
 
+KickCondition WithExtraEffects(KickCondition c, const harness::EffectList& extra, const std::string& extra_source) {
+  if (extra.empty()) return c;
+  c.effects.insert(c.effects.end(), extra.begin(), extra.end());
+  c.effects_file = c.effects_file.empty() ? extra_source : c.effects_file + " + " + extra_source;
+  return c;
+}
+
 harness::WorldConfig ConditionWorld(const KickCondition& c, const robot_model::RobotModel& model) {
   harness::WorldConfig world = c.world;
   if (!c.effects.empty()) harness::ApplyEffects(c.effects, c.effects_file.empty() ? "effects" : c.effects_file, model, &world);

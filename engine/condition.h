@@ -48,6 +48,10 @@ struct KickCondition {
   std::string effects_file;
 };
 
+// `c` with `extra` effects (from the file `extra_source`) after its own: the replay's and the
+// synth's --effects on top of a suite's conditions.
+KickCondition WithExtraEffects(KickCondition c, const harness::EffectList& extra, const std::string& extra_source);
+
 // The world of `c`'s trials: c.world with its effects applied (model joint names checked);
 // std::invalid_argument naming the effects file otherwise.
 harness::WorldConfig ConditionWorld(const KickCondition& c, const robot_model::RobotModel& model);

@@ -179,11 +179,7 @@ KickReplay ReplayKicks(const robot_model::RobotModel& model, const Suite& suite,
       throw std::invalid_argument("kick outcomes: condition '" + name + "': expected a condition of suite " + suite.path +
                                   ", got none of that name");
     }
-    KickCondition c = it->condition;
-    if (!extra.empty()) {
-      c.effects.insert(c.effects.end(), extra.begin(), extra.end());
-      c.effects_file = c.effects_file.empty() ? extra_source : c.effects_file + " + " + extra_source;
-    }
+    const KickCondition c = WithExtraEffects(it->condition, extra, extra_source);
     KickReplayCondition rc;
     rc.condition = name;
     std::vector<double> measured_distance;

@@ -138,11 +138,7 @@ std::vector<MeasuredKick> SynthKicks(const robot_model::RobotModel& model, const
   harness::Rng rng(harness::DeriveSeed(seed, "synth_tape_measure"));
   std::vector<MeasuredKick> out;
   for (const SuiteCondition& sc : suite.conditions) {
-    KickCondition c = sc.condition;
-    if (!extra.empty()) {
-      c.effects.insert(c.effects.end(), extra.begin(), extra.end());
-      c.effects_file = c.effects_file.empty() ? extra_source : c.effects_file + " + " + extra_source;
-    }
+    const KickCondition c = WithExtraEffects(sc.condition, extra, extra_source);
     // Trial seeds from `seed`, not the suite's: a replay through the suite draws other kicks,
     // as a real robot's are.
     for (const harness::TrialOutcome& o : RunCondition(model, setup, c, suite.trials, seed, executor)) {

@@ -731,22 +731,15 @@ void SimWorld::ReleaseRobot() {
 }
 
 void SimWorld::StepPhysics() {
-  if (robot_released_) {
-    if (bt_->ball) {
-      bt_->ball->clearForcesAndTorques();
-      if (config_.effects.any_ball_force()) bt_->ball->addBaseForce(ToBt(BallEffectForce()));
+  if (!robot_released_) {
+    if (impact_.contact_time < 0) {
+      const btScalar* v = bt_->robot->getVelocityVector();
+      bt_->pre_step_velocity.assign(v, v + 6 + bt_->robot->getNumDofs());
     }
-    bt_->world->stepSimulation(config_.physics_step, 0, config_.physics_step);
-    ++step_count_;
-    return;
-  }
-  if (impact_.contact_time < 0) {
-    const btScalar* v = bt_->robot->getVelocityVector();
-    bt_->pre_step_velocity.assign(v, v + 6 + bt_->robot->getNumDofs());
-  }
-  UpdateServos();
-  if (bt_->ball && config_.ball.impulse_impact && config_.ball_robot_contact) {
-    impulse_contact_ = ResolveBallImpact(&impulse_link_, &impulse_point_W_);
+    UpdateServos();
+    if (bt_->ball && config_.ball.impulse_impact && config_.ball_robot_contact) {
+      impulse_contact_ = ResolveBallImpact(&impulse_link_, &impulse_point_W_);
+    }
   }
   if (bt_->ball) {
     bt_->ball->clearForcesAndTorques();
@@ -754,6 +747,7 @@ void SimWorld::StepPhysics() {
   }
   bt_->world->stepSimulation(config_.physics_step, 0, config_.physics_step);
   ++step_count_;
+  if (robot_released_) return;  // the ball alone (the fast-forward)
   AccumulateContacts();
   if (config_.actuation == Actuation::kMotorConstraint) {
     for (int j = 0; j < model_.num_joints(); ++j) {
