@@ -74,5 +74,6 @@ void RegisterGateCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterEffectsCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterReplayCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterSynthCommand(CLI::App& app, CommandRegistry& registry);
+void RegisterDiscrepancyCommand(CLI::App& app, CommandRegistry& registry);
 
 }  // namespace kickbench::apps

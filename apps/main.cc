@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   RegisterEffectsCommand(app, registry);
   RegisterReplayCommand(app, registry);
   RegisterSynthCommand(app, registry);
+  RegisterDiscrepancyCommand(app, registry);
 
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

@@ -1,9 +1,10 @@
 # engine/: the experiment engine: kick conditions and their one factory (condition -> trial
 # specs -> kick controller), the executor, suites and their validation, the suite runner
 # (staging, markers, manifest, resume), the results schema, traces and the report. Depends on
-# harness, kickstack, robot_model, stats, plotting, nlohmann-json and toml++.
+# harness, kickstack, robot_model, stats, plotting, nlohmann-json, toml++ and NLopt (the
+# discrepancy workflow's fits).
 kickbench_library(kb_engine PUBLIC kb_harness kb_stats kb_plotting nlohmann_json::nlohmann_json
-  tomlplusplus::tomlplusplus)
+  tomlplusplus::tomlplusplus PRIVATE NLopt::nlopt)
 # Only the context block carries the version, so a new commit rebuilds one file.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/files.cc PROPERTIES COMPILE_DEFINITIONS
   "KICKBENCH_VERSION=\"${KICKBENCH_GIT_VERSION}\";KICKBENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")

@@ -67,11 +67,13 @@ ChannelResidual Residual(const std::string& channel, const std::string& unit, co
   return r;
 }
 
-JointReplay ReplayJoints(const robot_model::RobotModel& model, const JointLog& log, harness::WorldConfig world) {
-  world.sensor_noise = false;
+Eigen::MatrixXd SimulateJointLog(const robot_model::RobotModel& model, const JointLog& log, harness::WorldConfig world,
+                                 std::optional<uint64_t> noise_seed) {
+  world.sensor_noise = noise_seed.has_value();
   harness::JointDriveOptions o;
   o.suspended = log.rig == Rig::kSuspended;
   o.world = world;
+  if (noise_seed) o.seed = *noise_seed;
   std::vector<int> index;
   for (const std::string& j : log.joints) index.push_back(model.JointIndex(j));
   std::vector<Eigen::VectorXd> commands;
@@ -81,14 +83,20 @@ JointReplay ReplayJoints(const robot_model::RobotModel& model, const JointLog& l
     commands.push_back(q);
   }
   const std::vector<Eigen::VectorXd> readings = harness::DriveJoints(model, o, commands);
+  Eigen::MatrixXd sim(log.t.size(), index.size());
+  for (int i = 0; i < log.t.size(); ++i) {
+    for (size_t j = 0; j < index.size(); ++j) sim(i, j) = readings[i][index[j]];
+  }
+  return sim;
+}
+
+JointReplay ReplayJoints(const robot_model::RobotModel& model, const JointLog& log, harness::WorldConfig world) {
   JointReplay r;
   r.log = log;
-  r.sim.resize(log.t.size(), index.size());
-  for (int i = 0; i < log.t.size(); ++i) {
-    for (size_t j = 0; j < index.size(); ++j) r.sim(i, j) = readings[i][index[j]];
-  }
+  r.sim = SimulateJointLog(model, log, world);
+  const size_t joints = log.joints.size();
   double sum = 0;
-  for (size_t j = 0; j < index.size(); ++j) {
+  for (size_t j = 0; j < joints; ++j) {
     r.residuals.push_back(Residual("meas_" + log.joints[j] + "_rad", "rad", log.meas.col(j), r.sim.col(j)));
     sum += (log.meas.col(j) - r.sim.col(j)).squaredNorm();
   }

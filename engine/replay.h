@@ -11,6 +11,8 @@
 //           were measured), the per-condition means beside the measured ones.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,11 @@ struct JointReplay {
   std::vector<ChannelResidual> residuals;  // one per joint, "meas_<Joint>_rad"
   double rms_rad = 0.0;                    // over every channel and sample
 };
+// The simulated encoder readings (samples x log joints, rad) for the log's commands on its rig:
+// without `noise_seed` noise-free (the model's prediction), with it the model's encoder noise
+// from that seed (a measured-like realisation: the discrepancy workflow's null samples).
+Eigen::MatrixXd SimulateJointLog(const robot_model::RobotModel& model, const JointLog& log, harness::WorldConfig world,
+                                 std::optional<uint64_t> noise_seed = std::nullopt);
 // `world`: the plant (effects applied); its sensor noise is switched off here.
 JointReplay ReplayJoints(const robot_model::RobotModel& model, const JointLog& log, harness::WorldConfig world);
 

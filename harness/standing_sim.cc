@@ -18,6 +18,9 @@ StandingSimResult RunStandingSim(const robot_model::RobotModel& model,
   const Eigen::VectorXd command = model.Pose(o.pose);
   world.PlaceRobotStanding(command, 0.0,
                            o.with_robot ? Eigen::Vector2d::Zero() : Eigen::Vector2d(-50.0, -50.0));
+  // No robot: out of the Bullet world altogether, so that a step moves the ball alone (as the
+  // kicks' fast-forward does; the ball's motion is the same, far faster).
+  if (!o.with_robot) world.ReleaseRobot();
   const double r = config.ball.radius;
   const Eigen::Vector3d dir(std::cos(o.ball_heading), std::sin(o.ball_heading), 0.0);
   const Eigen::Vector3d v = o.ball_speed * dir;

@@ -9,7 +9,7 @@ packages=(
   libbullet-dev libeigen3-dev libboost-math-dev libtbb-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   liburdfdom-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
-  libceres-dev gnuplot-nox
+  libceres-dev libnlopt-dev gnuplot-nox
   libopenmpi-dev openmpi-bin
 )
 

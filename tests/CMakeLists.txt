@@ -20,6 +20,7 @@ kickbench_test_folder(robot_model kb_robot_model)
 kickbench_test_folder(kickstack kb_kickstack)
 kickbench_test_folder(harness kb_harness)
 kickbench_test_folder(engine kb_engine)
+kickbench_test_folder(battery kb_battery)
 kickbench_test_folder(apps kb_harness kb_stats nlohmann_json::nlohmann_json)
 
 # The command-line tests run the real binary; the MPI ones (mpi_cli_test.cc) with mpirun when
