@@ -5,7 +5,7 @@ BUILD      ?= build
 BUILD_TYPE ?= Release
 JOBS       ?= $(shell nproc)
 
-.PHONY: all deps configure build build-cli test experiments gate bench sanitize tsan clean
+.PHONY: all deps configure build build-cli test experiments gate battery bench sanitize tsan clean
 
 all: build
 
@@ -37,6 +37,15 @@ gate: build-cli
 	  --out results/gate || status=$$?; \
 	if [ $$status -eq 3 ]; then echo "gate: WARNING: INCONCLUSIVE after the last stage (results/gate/gate.md)"; \
 	elif [ $$status -ne 0 ]; then echo "gate: FAIL (status $$status; results/gate/gate.md)"; exit 1; fi
+
+# The discrepancy workflow's full battery (docs/discrepancy.md): effects hidden in synthetic
+# data, the verdicts scored; results/discrepancy_battery/battery.md, then REPORT.md refreshed.
+# BATTERY_ARGS: e.g. --per-effect 3 --nulls 6 --outside 3 --kinds joints,ball,kicks.
+BATTERY_ARGS ?= --per-effect 1 --nulls 2 --outside 1 --kinds joints,ball
+battery: build
+	@$(BUILD)/battery/discrepancy_battery --out results/discrepancy_battery $(BATTERY_ARGS)
+	@$(BUILD)/kickbench report --results results --suites $$(for s in experiments/table*.toml \
+	  $$(ls experiments/*.toml | grep -v '/table'); do basename $$s .toml; done | paste -sd, -)
 
 bench: build
 	@for b in $(BUILD)/bench/*_bench; do echo "== $$b"; $$b; done

@@ -190,6 +190,14 @@ std::string OverviewMarkdown(const fs::path& results, const OverviewOptions& opt
   if (fs::exists(results / "gate_demo/summary.md")) md << "\n" << Read(results / "gate_demo/summary.md");
   // Measured data replayed in simulation (scripts/replay_demo.sh), when it was run.
   if (fs::exists(results / "replay_demo/summary.md")) md << "\n" << Read(results / "replay_demo/summary.md");
+  // The discrepancy workflow on the paper's data (scripts/discrepancy_paper.sh) and its battery
+  // (make battery), when they were run.
+  if (fs::exists(results / "discrepancy_paper/summary.md")) md << "\n" << Read(results / "discrepancy_paper/summary.md");
+  if (fs::exists(results / "discrepancy_battery/battery.md")) {
+    std::string battery = Read(results / "discrepancy_battery/battery.md");
+    battery.replace(0, battery.find('\n'), "## The discrepancy workflow's battery (make battery)");
+    md << "\n" << battery;
+  }
   return md.str();
 }
 

@@ -90,6 +90,8 @@ if [ -f results/motor/pt2_robot0.toml ]; then run_experiment kick_identified_mot
 if [ -f results/baseline/manifest.json ]; then scripts/gate_demo.sh "$kb"; fi
 # Measured data replayed in simulation, on synthetic data with a hidden effect (docs/measured_data.md).
 scripts/replay_demo.sh "$kb"
+# The discrepancy workflow on the paper's own measurements: Table 3 fitted, Table 4 predicted.
+scripts/discrepancy_paper.sh "$kb"
 
 # The overview, written by the program from the result directories (engine/overview.h).
 "$kb" report --results results --suites "$(IFS=,; echo "${suites[*]}")"
