@@ -66,6 +66,7 @@ function(kickbench_library name)
   endif()
 endfunction()
 
+add_subdirectory(text)
 add_subdirectory(stats)
 add_subdirectory(plotting)
 add_subdirectory(robot_model)

@@ -28,6 +28,8 @@
 #include "plotting/figure.h"
 #include "stats/kick_statistics.h"
 
+#include "text/echo.h"
+
 namespace kickbench::apps {
 namespace {
 
@@ -78,7 +80,7 @@ int RunKick(const KickOptions& o) {
   }
   if (!(o.speed_fraction > 0) || o.speed_fraction > 2) {
     throw std::invalid_argument("option --speed-fraction: expected a value in (0, 2], got " +
-                                std::to_string(o.speed_fraction));
+                                text::Number(o.speed_fraction));
   }
   if (o.trace_trial >= o.trials) {
     throw std::invalid_argument("option --trace-trial: expected a trial index below --trials " +

@@ -23,11 +23,17 @@ void CheckThreadsOption(int threads) {
   }
 }
 
-void WarnIfNotRelease() {
-  if (std::string(KICKBENCH_BUILD_TYPE) != "Release") {
-    std::cerr << "kickbench: WARNING: this is a " << KICKBENCH_BUILD_TYPE
-              << " build; timings and speed figures are not representative\n";
-  }
+namespace {
+bool build_warning_due = false;  // the command line runs one command per process
+}  // namespace
+
+void WarnIfNotRelease() { build_warning_due = std::string(KICKBENCH_BUILD_TYPE) != "Release"; }
+
+std::string TakeBuildWarning() {
+  if (!build_warning_due) return "";
+  build_warning_due = false;
+  return std::string("kickbench: WARNING: this is a ") + KICKBENCH_BUILD_TYPE +
+         " build; timings and speed figures are not representative\n";
 }
 
 std::string RobotSidecarPath(const std::string& option) {

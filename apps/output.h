@@ -24,9 +24,12 @@ using engine::WriteFileAtomically;
 // 65537); throws std::invalid_argument naming the option otherwise.
 void CheckThreadsOption(int threads);
 
-// Prints a loud warning on stderr when the binary is not a Release build (measurements
-// from Debug builds are meaningless).
+// Asks for a loud warning on stderr when the binary is not a Release build (measurements
+// from Debug builds are meaningless). RunCommandLine prints it once the command has run
+// (status 0 or 1): beside the measurements, and never as a second line of an input error.
 void WarnIfNotRelease();
+// The warning asked for (and forgets it), or "" if none is due.
+std::string TakeBuildWarning();
 
 // The sidecar of a `--robot SIDECAR.toml` option: the given path, or the default NAO V5
 // (robot_model::DefaultSidecarPath()) when the option is empty; and the robot it describes.

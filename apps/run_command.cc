@@ -62,6 +62,46 @@ void PrintPlan(const engine::Suite& suite) {
   }
 }
 
+// --dry-run --json: the same plan as one JSON document.
+nlohmann::json PlanJson(const engine::Suite& suite) {
+  nlohmann::json conditions = nlohmann::json::array();
+  for (const engine::SuiteCondition& sc : suite.conditions) {
+    const engine::KickCondition& c = sc.condition;
+    const harness::Perturbations& p = c.perturbations;
+    conditions.push_back({{"name", c.name},
+                          {"label", sc.label},
+                          {"kick", kickstack::KickTypeName(c.kick)},
+                          {"leg", robot_model::SideName(c.leg)},
+                          {"ball_offset_mm", {c.ball_offset.x() * 1e3, c.ball_offset.y() * 1e3}},
+                          {"speed_fraction", c.speed_fraction},
+                          {"trace", sc.trace},
+                          {"reference", sc.reference.has_value()},
+                          {"mirror_of", c.mirror_of},
+                          {"variant", engine::VariantJson(c)},
+                          {"perturbations",
+                           {{"ball_placement_m", p.ball_placement.Describe()},
+                            {"ball_perception_m", p.ball_perception.Describe()},
+                            {"initial_joint_rad", p.initial_joint.Describe()},
+                            {"actuator_gain", p.actuator_gain.Describe()},
+                            {"actuator_torque", p.actuator_torque.Describe()},
+                            {"rolling_deceleration", p.rolling_deceleration.Describe()},
+                            {"worn_joint_probability", p.worn_joint_probability},
+                            {"sensor_noise", p.sensor_noise}}}});
+  }
+  nlohmann::json comparisons = nlohmann::json::array();
+  for (const engine::SuiteComparison& c : suite.comparisons) {
+    comparisons.push_back({{"metric", c.metric}, {"less", c.less}, {"greater", c.greater}, {"alpha", c.alpha}});
+  }
+  return {{"suite",
+           {{"name", suite.name},
+            {"path", suite.path},
+            {"hash", suite.hash},
+            {"trials", suite.trials},
+            {"seed", suite.seed},
+            {"mirror_symmetric_robot", suite.mirror_symmetric_robot}}},
+          {"conditions", conditions},
+          {"comparisons", comparisons}};
+}
 
 std::string Clock(double seconds) {
   char buf[32];
@@ -75,7 +115,11 @@ int RunSuiteCommand(const RunOptions& o, const engine::Executor& executor) {
   CheckThreadsOption(o.threads);
   if (o.dry_run) {
     LoadRobotOption(o.robot);  // a missing or bad --robot is an error here too
-    PrintPlan(suite);
+    if (o.json) {
+      std::cout << PlanJson(suite).dump(2) << "\n";
+    } else {
+      PrintPlan(suite);
+    }
     return 0;
   }
   WarnIfNotRelease();
@@ -149,7 +193,7 @@ void RegisterRunCommand(CLI::App& app, CommandRegistry& registry) {
   run->add_option("--out", o->out, "Output directory (default results/<suite name>)");
   run->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str();
   run->add_flag("--restart", o->restart, "Discard an unfinished earlier run instead of resuming it");
-  run->add_flag("--json", o->json, "Print summary.json on stdout");
+  run->add_flag("--json", o->json, "Print summary.json on stdout (with --dry-run: the plan as JSON)");
   run->add_flag("--dry-run", o->dry_run, "Validate the suite and print what it would run; run nothing");
   run->add_flag("--mpi", o->mpi, "Run under MPI (mpirun/srun; every rank with the same options, --threads per rank); "
                                   "rank 0 writes the results (docs/mpi.md)");

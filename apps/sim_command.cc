@@ -13,6 +13,8 @@
 #include "harness/standing_sim.h"
 #include "robot_model/robot_model.h"
 
+#include "text/echo.h"
+
 namespace kickbench::apps {
 namespace {
 
@@ -34,11 +36,11 @@ struct SimOptions {
 int RunSim(const SimOptions& o) {
   if (!(o.duration_s > 0) || o.duration_s > 3600) {
     throw std::invalid_argument("option --duration-s: expected a time in (0, 3600] s, got " +
-                                std::to_string(o.duration_s));
+                                text::Number(o.duration_s));
   }
   if (!(o.ball_speed_m_s >= 0) || o.ball_speed_m_s > 20) {
     throw std::invalid_argument("option --ball-speed-m-s: expected a speed in [0, 20] m/s, got " +
-                                std::to_string(o.ball_speed_m_s));
+                                text::Number(o.ball_speed_m_s));
   }
   if (!(o.ball_deceleration_m_s2 >= 0) || o.ball_deceleration_m_s2 > 100) {
     throw std::invalid_argument("option --ball-deceleration-m-s2: expected a value in [0, 100], got " +

@@ -7,6 +7,8 @@
 #include "stats/csv_table.h"
 #include "stats/csv_writer.h"
 
+#include "text/echo.h"
+
 namespace kickbench::engine {
 namespace {
 
@@ -42,20 +44,20 @@ kickstack::Demonstration ReadDemonstrationCsv(const std::string& path) {
   }
   if (time[0] != 0.0) {
     throw std::invalid_argument(path + ":" + std::to_string(t.LineOfRow(0)) +
-                                ": column 't_s': expected the first sample at 0, got " + std::to_string(time[0]));
+                                ": column 't_s': expected the first sample at 0, got " + text::Number(time[0]));
   }
   demo.dt_s = time[1] - time[0];
   if (!(demo.dt_s > 0)) {
     throw std::invalid_argument(path + ":" + std::to_string(t.LineOfRow(1)) +
-                                ": column 't_s': expected increasing times, got " + std::to_string(time[1]) +
+                                ": column 't_s': expected increasing times, got " + text::Number(time[1]) +
                                 " after 0");
   }
   // A constant interval, to the precision of times printed with 9 significant digits.
   for (int k = 1; k < t.num_rows(); ++k) {
     if (std::abs(time[k] - k * demo.dt_s) > 1e-6 * demo.dt_s + 1e-12) {
       throw std::invalid_argument(path + ":" + std::to_string(t.LineOfRow(k)) +
-                                  ": column 't_s': expected a constant interval, " + std::to_string(k * demo.dt_s) +
-                                  " s, got " + std::to_string(time[k]) + " s");
+                                  ": column 't_s': expected a constant interval, " + text::Number(k * demo.dt_s) +
+                                  " s, got " + text::Number(time[k]) + " s");
     }
   }
   return demo;

@@ -8,6 +8,8 @@
 #include "stats/csv_table.h"
 #include "stats/csv_writer.h"
 
+#include "text/echo.h"
+
 namespace kickbench::engine {
 namespace {
 
@@ -16,7 +18,7 @@ namespace {
 }
 
 std::string At(const stats::CsvTable& t, int row, const std::string& column) {
-  return t.source() + ":" + std::to_string(t.LineOfRow(row)) + ": column '" + column + "'";
+  return t.source() + ":" + std::to_string(t.LineOfRow(row)) + ": column " + text::Quote(column);
 }
 
 // Strictly increasing times in column t_s; at least `min_rows` rows.
@@ -35,7 +37,7 @@ Eigen::VectorXd Times(const stats::CsvTable& t, int min_rows) {
 
 void RejectOtherColumns(const stats::CsvTable& t, const std::set<std::string>& allowed, const std::string& expected) {
   for (const std::string& c : t.column_names()) {
-    if (!allowed.count(c)) Fail(t.source() + ": column '" + c + "'", expected, "an unknown column");
+    if (!allowed.count(c)) Fail(t.source() + ": column " + text::Quote(c), expected, "an unknown column");
   }
 }
 
@@ -59,7 +61,7 @@ std::vector<MeasuredKick> ParseMeasuredKicks(const std::string& text, const std:
     k.p_Rest = rest.row(i).transpose();
     if (has_fell) {
       const std::string& f = t.Cell(i, t.ColumnIndex("fell"));
-      if (f != "0" && f != "1" && f != "false" && f != "true") Fail(At(t, i, "fell"), "0, 1, false or true", "'" + f + "'");
+      if (f != "0" && f != "1" && f != "false" && f != "true") Fail(At(t, i, "fell"), "0, 1, false or true", text::Quote(f));
       k.has_fell = true;
       k.fell = f == "1" || f == "true";
     }
@@ -118,7 +120,7 @@ JointLog ParseJointLog(const std::string& text_in, const std::string& source, co
       if (key == "rig") {
         if (value == "suspended") log.rig = Rig::kSuspended;
         else if (value == "standing") log.rig = Rig::kStanding;
-        else Fail(source + ":" + std::to_string(line) + ": comment 'rig'", "suspended or standing", "'" + value + "'");
+        else Fail(source + ":" + std::to_string(line) + ": comment 'rig'", "suspended or standing", text::Quote(value));
       }
       l.clear();
     }
@@ -132,10 +134,10 @@ JointLog ParseJointLog(const std::string& text_in, const std::string& source, co
     const bool cmd = c.rfind("cmd_", 0) == 0, meas = c.rfind("meas_", 0) == 0;
     const size_t prefix = cmd ? 4 : 5;
     if ((!cmd && !meas) || c.size() < prefix + 5 || c.substr(c.size() - 4) != "_rad") {
-      Fail(source + ": column '" + c + "'", "t_s, cmd_<Joint>_rad or meas_<Joint>_rad", "'" + c + "'");
+      Fail(source + ": column " + text::Quote(c), "t_s, cmd_<Joint>_rad or meas_<Joint>_rad", text::Quote(c));
     }
     const std::string joint = c.substr(prefix, c.size() - prefix - 4);
-    if (!model.FindJoint(joint)) Fail(source + ": column '" + c + "'", "a joint of the model", "'" + joint + "'");
+    if (!model.FindJoint(joint)) Fail(source + ": column " + text::Quote(c), "a joint of the model", text::Quote(joint));
     if (seen.insert(joint).second) log.joints.push_back(joint);
   }
   if (log.joints.empty()) Fail(source, "cmd_<Joint>_rad and meas_<Joint>_rad columns", "none");

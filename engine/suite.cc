@@ -20,6 +20,8 @@
 #include "kickstack/kick_engine.h"
 #include "robot_model/toml_reader.h"
 
+#include "text/echo.h"
+
 namespace kickbench::engine {
 namespace {
 
@@ -45,7 +47,7 @@ harness::Distribution ReadDistribution(const TomlTableReader& parent, const std:
     u.RejectUnknown({"min", "max"});
     const double min = u.Number("min");
     const double max = u.Number("max");
-    if (!(max >= min)) u.Fail("max", "a number >= min (" + std::to_string(min) + ")");
+    if (!(max >= min)) u.Fail("max", "a number >= min (" + text::Number(min) + ")");
     return harness::Distribution::Uniform(to_si(min), to_si(max));
   }
   parent.Fail(key, expected);

@@ -18,6 +18,8 @@
 #include "harness/world.h"
 #include "robot_model/units.h"
 
+#include "text/echo.h"
+
 namespace kickbench::harness {
 namespace {
 
@@ -161,7 +163,7 @@ RobotVariant MakeRobotVariant(const rm::RobotModel& model, int index,
   auto check_spread = [](double s, const char* name) {
     if (!(s >= 0.0 && s < 1.0)) {
       throw std::invalid_argument(std::string("robot family: ") + name +
-                                  ": expected a spread in [0, 1), got " + std::to_string(s));
+                                  ": expected a spread in [0, 1), got " + text::Number(s));
     }
   };
   check_spread(family.gain_spread, "gain_spread");
@@ -214,7 +216,7 @@ std::vector<rm::StepResponse> RecordStepResponses(const rm::RobotModel& model,
   for (double h : options.step_heights_deg) {
     if (!(h > 0.0 && h <= 90.0)) {
       throw std::invalid_argument("step recording: step_heights_deg: expected heights in (0, 90] "
-                                  "deg, got " + std::to_string(h));
+                                  "deg, got " + text::Number(h));
     }
   }
   if (options.samples_per_step < 10) {

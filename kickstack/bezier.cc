@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "text/echo.h"
+
 namespace kickbench::kickstack {
 
 CurvePoint CubicBezier::Evaluate(double t_s) const {
@@ -26,7 +28,7 @@ BezierChain::BezierChain(const Eigen::Vector3d& start_point, const Eigen::Vector
     const BezierKeyFrame& f = key_frames[k];
     if (!(f.duration_s > 0.0)) {
       throw std::invalid_argument("Bezier chain: key frame " + std::to_string(k) +
-                                  " expected a duration > 0, got " + std::to_string(f.duration_s));
+                                  " expected a duration > 0, got " + text::Number(f.duration_s));
     }
     CubicBezier s;
     s.duration_s = f.duration_s;

@@ -12,6 +12,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <ceres/ceres.h>
+#include <glog/logging.h>
+
+#include "text/echo.h"
 
 namespace kickbench::robot_model {
 namespace {
@@ -148,8 +151,20 @@ struct Refinement {
   bool converged = false;
 };
 
+// Ceres reports its own troubles through glog on stderr ("Linear solver failure", "Terminating:
+// ... invalid steps") even with logging_type SILENT; this fit says what went wrong itself (a
+// one-line error), so glog is told to drop everything below FATAL, once, before the first solve.
+void SilenceCeresLogging() {
+  static const bool silenced = [] {
+    FLAGS_minloglevel = google::GLOG_FATAL;
+    return true;
+  }();
+  (void)silenced;
+}
+
 Refinement Refine(const std::vector<Prepared>& prepared, const MotorIdentificationOptions& o,
                   const Bounds& bounds, const Vector4& start) {
+  SilenceCeresLogging();
   Refinement result;
   result.x = start;
   for (const Prepared& p : prepared) result.rest.push_back(p.initial_rest_rad);
@@ -217,7 +232,7 @@ void ValidateMotorIdentificationOptions(const MotorIdentificationOptions& o,
                                 std::to_string(o.skip_samples));
   }
   if (!(o.decay > 0.0 && o.decay <= 1.0)) {
-    throw std::invalid_argument(w + ": decay must be in (0, 1], got " + std::to_string(o.decay));
+    throw std::invalid_argument(w + ": decay must be in (0, 1], got " + text::Number(o.decay));
   }
   const Bounds b = MakeBounds(o);
   for (int k = 0; k < kNumParameters; ++k) {
@@ -231,7 +246,7 @@ void ValidateMotorIdentificationOptions(const MotorIdentificationOptions& o,
   if (!(o.gain >= b.lower[kK] && o.gain <= b.upper[kK])) {
     throw std::invalid_argument(w + ": gain must lie within its bounds [" +
                                 std::to_string(b.lower[kK]) + ", " + std::to_string(b.upper[kK]) +
-                                "], got " + std::to_string(o.gain));
+                                "], got " + text::Number(o.gain));
   }
   if (o.num_refined_starts < 1 || o.max_iterations < 1) {
     throw std::invalid_argument(w + ": num_refined_starts and max_iterations must be >= 1");

@@ -6,13 +6,15 @@
 #include <limits>
 #include <stdexcept>
 
+#include "text/echo.h"
+
 namespace kickbench::robot_model {
 namespace {
 
 void RequirePositive(double value, std::string_view name, std::string_view where) {
   if (!std::isfinite(value) || !(value > 0.0)) {
     throw std::invalid_argument(std::string(where) + ": " + std::string(name) +
-                                " must be a finite number > 0, got " + std::to_string(value));
+                                " must be a finite number > 0, got " + text::Number(value));
   }
 }
 

@@ -12,6 +12,8 @@
 #include <string_view>
 #include <utility>
 
+#include "text/echo.h"
+
 namespace kickbench::robot_model {
 namespace {
 
@@ -112,11 +114,11 @@ class Parser {
         if (fields[f] == kColumns[c]) column = static_cast<int>(c);
       }
       if (column < 0) {
-        Fail(line, "header: unknown column '" + std::string(fields[f]) + "' (expected " +
+        Fail(line, "header: unknown column " + text::Quote(fields[f]) + " (expected " +
                        std::string(kHeader) + ")");
       }
       if (index[column] >= 0) {
-        Fail(line, "header: column '" + std::string(fields[f]) + "' appears twice");
+        Fail(line, "header: column " + text::Quote(fields[f]) + " appears twice");
       }
       index[column] = static_cast<int>(f);
     }
@@ -135,12 +137,12 @@ class Parser {
     if (!text.empty() && text.front() == '+') ++begin;
     const auto result = std::from_chars(begin, end, value);
     if (text.empty() || result.ec != std::errc() || result.ptr != end) {
-      Fail(line, "column '" + std::string(kColumns[column]) + "': expected a number, got '" +
-                     std::string(text) + "'");
+      Fail(line, "column '" + std::string(kColumns[column]) + "': expected a number, got " +
+                     text::Quote(text));
     }
     if (!std::isfinite(value)) {
-      Fail(line, "column '" + std::string(kColumns[column]) + "': expected a finite number, got '" +
-                     std::string(text) + "'");
+      Fail(line, "column '" + std::string(kColumns[column]) + "': expected a finite number, got " +
+                     text::Quote(text));
     }
     return value;
   }
@@ -155,8 +157,8 @@ class Parser {
       joint_ok = joint_ok && ok;
     }
     if (!joint_ok) {
-      Fail(line, "column 'joint': expected a joint name of letters, digits and '_', got '" +
-                     std::string(joint) + "'");
+      Fail(line, "column 'joint': expected a joint name of letters, digits and '_', got " +
+                     text::Quote(joint));
     }
     const std::string_view id_text = fields[index[kStepId]];
     int step_id = -1;
@@ -164,8 +166,7 @@ class Parser {
         std::from_chars(id_text.data(), id_text.data() + id_text.size(), step_id);
     if (id_text.empty() || id_result.ec != std::errc() ||
         id_result.ptr != id_text.data() + id_text.size() || step_id < 0) {
-      Fail(line, "column 'step_id': expected an integer >= 0, got '" + std::string(id_text) +
-                     "'");
+      Fail(line, "column 'step_id': expected an integer >= 0, got " + text::Quote(id_text));
     }
     const double t = ParseNumber(fields[index[kTime]], kTime, line);
     const double command = ParseNumber(fields[index[kCommand]], kCommand, line);

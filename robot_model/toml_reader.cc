@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "text/echo.h"
+
 namespace kickbench::robot_model {
 
 namespace {
@@ -73,11 +75,14 @@ toml::table ParseTomlText(const std::string& text, const std::string& source) {
 std::string DescribeTomlNode(const toml::node& node) {
   std::ostringstream out;
   if (node.is_table()) return "a table";
+  // Strings (and keys) as the file has them may hold line breaks, terminal escapes or a
+  // megabyte: shown escaped and cut short (text/echo.h).
+  if (const toml::value<std::string>* s = node.as_string()) return "string " + text::Quote(s->get());
   if (node.is_array()) {
     // toml++ breaks some arrays over several lines (one holding nan, for one); each line
     // break and the indentation around it become one space.
     out << *node.as_array();
-    std::string folded = "an array ";
+    std::string folded;
     bool breaking = false;
     for (const char c : out.str()) {
       if (c == '\n') {
@@ -89,11 +94,11 @@ std::string DescribeTomlNode(const toml::node& node) {
         breaking = false;
       }
     }
-    return folded;
+    return "an array " + text::Echo(folded);
   }
   out << node.type() << " ";
   node.visit([&out](auto&& v) { out << v; });
-  return out.str();
+  return text::Echo(out.str());
 }
 
 TomlTableReader::TomlTableReader(std::string source, const toml::table& table, std::string path)
@@ -115,14 +120,14 @@ void TomlTableReader::Fail(const std::string& key, const std::string& expected) 
 
 void TomlTableReader::Fail(const std::string& key, const std::string& expected,
                            const std::string& got) const {
-  throw std::invalid_argument(Where(table_->get(key)) + ": key '" + Dotted(key) + "': expected " + expected +
+  throw std::invalid_argument(Where(table_->get(key)) + ": key '" + text::Echo(Dotted(key)) + "': expected " + expected +
                               ", got " + got);
 }
 
 const toml::node& TomlTableReader::Node(const std::string& key) const {
   const toml::node* node = table_->get(key);
   if (node == nullptr) {
-    throw std::invalid_argument(Where(nullptr) + ": missing key '" + Dotted(key) + "'");
+    throw std::invalid_argument(Where(nullptr) + ": missing key '" + text::Echo(Dotted(key)) + "'");
   }
   read_.insert(key);
   return *node;
@@ -232,7 +237,7 @@ void TomlTableReader::RejectUnknown(const std::set<std::string>& allowed) const 
     known.insert(read_.begin(), read_.end());
     std::string list;
     for (const auto& a : known) list += (list.empty() ? "" : ", ") + a;
-    throw std::invalid_argument(Where(&node) + ": unknown key '" + Dotted(key) + "' (expected one of " + list +
+    throw std::invalid_argument(Where(&node) + ": unknown key '" + text::Echo(Dotted(key)) + "' (expected one of " + list +
                                 ")");
   }
 }

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "text/echo.h"
+
 namespace kickbench::stats {
 namespace {
 
@@ -98,8 +100,8 @@ CsvTable CsvTable::Parse(std::string_view text, const std::string& source) {
         }
         for (std::size_t k = 0; k < j; ++k) {
           if (cells[k] == cells[j]) {
-            throw std::invalid_argument(where + ": duplicate column name '" + cells[j] +
-                                        "' (columns " + std::to_string(k + 1) + " and " +
+            throw std::invalid_argument(where + ": duplicate column name " + text::Quote(cells[j]) +
+                                        " (columns " + std::to_string(k + 1) + " and " +
                                         std::to_string(j + 1) + ")");
           }
         }
@@ -136,16 +138,16 @@ int CsvTable::ColumnIndex(std::string_view name) const {
   }
   std::string available;
   for (std::size_t j = 0; j < names_.size(); ++j) available += (j ? ", " : "") + names_[j];
-  throw std::invalid_argument(source_ + ": missing column '" + std::string(name) +
-                              "' (columns: " + available + ")");
+  throw std::invalid_argument(source_ + ": missing column " + text::Quote(name) +
+                              " (columns: " + text::Echo(available) + ")");
 }
 
 const std::string& CsvTable::Cell(int row, int column) const { return rows_.at(row).at(column); }
 
 double CsvTable::Number(int row, int column) const {
   const std::string& cell = Cell(row, column);
-  const std::string where = source_ + ":" + std::to_string(lines_.at(row)) + ": column '" +
-                            names_.at(column) + "' (column " + std::to_string(column + 1) + ")";
+  const std::string where = source_ + ":" + std::to_string(lines_.at(row)) + ": column " +
+                            text::Quote(names_.at(column)) + " (column " + std::to_string(column + 1) + ")";
   if (cell.empty()) throw std::invalid_argument(where + ": empty cell, expected a number");
   const char* first = cell.data();
   const char* last = cell.data() + cell.size();
@@ -153,13 +155,13 @@ double CsvTable::Number(int row, int column) const {
   double value = 0.0;
   const auto [ptr, ec] = std::from_chars(first, last, value);
   if (ec == std::errc::result_out_of_range) {
-    throw std::invalid_argument(where + ": number out of the range of doubles: '" + cell + "'");
+    throw std::invalid_argument(where + ": number out of the range of doubles: " + text::Quote(cell));
   }
   if (ec != std::errc() || ptr != last) {
-    throw std::invalid_argument(where + ": expected a number, got '" + cell + "'");
+    throw std::invalid_argument(where + ": expected a number, got " + text::Quote(cell));
   }
   if (!std::isfinite(value)) {
-    throw std::invalid_argument(where + ": expected a finite number, got '" + cell + "'");
+    throw std::invalid_argument(where + ": expected a finite number, got " + text::Quote(cell));
   }
   return value;
 }
@@ -185,8 +187,8 @@ std::vector<std::string> SplitNameList(std::string_view list) {
     const std::string_view item =
         Trim(list.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos));
     if (item.empty()) {
-      throw std::invalid_argument("column list '" + std::string(list) +
-                                  "': expected comma-separated names, found an empty name");
+      throw std::invalid_argument("column list " + text::Quote(list) +
+                                  ": expected comma-separated names, found an empty name");
     }
     names.emplace_back(item);
     if (end == std::string_view::npos) break;

@@ -14,6 +14,7 @@ function(kickbench_test_folder folder)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+kickbench_test_folder(text kb_text)
 kickbench_test_folder(stats kb_stats)
 kickbench_test_folder(plotting kb_plotting)
 kickbench_test_folder(robot_model kb_robot_model)

@@ -41,5 +41,25 @@ TEST(DivergenceSummary, CountedDescribedAndKeptOutOfTheStatistics) {
   EXPECT_FALSE(SummarizeCondition(c, outcomes).contains("diverged"));
 }
 
+// One kick (`kick --trials 1`) has a distance but no spread: the summary carries no mean, SD
+// or interval, and the table shows '-' where it printed an interval of (0.00, 0.00) (issue 20).
+TEST(OneKickSummary, HasNoStatisticAndTheTableSaysSo) {
+  KickCondition c;
+  c.name = "one";
+  std::vector<harness::TrialOutcome> outcomes(1);
+  outcomes[0].condition = "one";
+  outcomes[0].p_WBallStart = Eigen::Vector2d(0.16, 0.05);
+  outcomes[0].p_WBallRest = Eigen::Vector2d(2.84, 0.10);
+  outcomes[0].contact_time_s = 1.0;
+  const nlohmann::json s = SummarizeCondition(c, outcomes);
+  EXPECT_EQ(s["kicks"], 1);
+  for (const char* key : {"avg_distance_m", "avg_angular_deviation_deg", "avg_ball_location_cm", "royston_h"}) {
+    EXPECT_TRUE(!s.contains(key) || s[key].is_null()) << key << ": " << s[key];
+  }
+  const std::string table = ConditionTable({s});
+  EXPECT_THAT(table, HasSubstr("one                  1     0         -         - (      -,       -)        -         -      -"));
+  EXPECT_THAT(table, ::testing::Not(HasSubstr("0.00")));
+}
+
 }  // namespace
 }  // namespace kickbench::engine

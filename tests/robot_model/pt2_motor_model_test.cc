@@ -269,8 +269,7 @@ TEST(Pt2MotorModel, ValidationNamesTheProblem) {
     FAIL() << "expected an exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()),
-              "sidecar x.toml [pt2.LHipRoll]: time_constant_s must be a finite number > 0, got "
-              "-0.020000");
+              "sidecar x.toml [pt2.LHipRoll]: time_constant_s must be a finite number > 0, got -0.02");
   }
   Pt2Discretisation bad;
   bad.substeps = 0;
