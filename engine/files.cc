@@ -2,9 +2,11 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdarg>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -21,10 +23,17 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
   const fs::path tmp = target.string() + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::invalid_argument("cannot write " + path + ": cannot create " + tmp.string());
+    if (!out) {
+      throw std::invalid_argument("cannot write " + path + ": cannot create " + tmp.string() + " (" +
+                                  std::strerror(errno) + ")");
+    }
     out << content;
-    out.flush();
-    if (!out) throw std::invalid_argument("cannot write " + path + ": write failed");
+    out.close();  // the last buffered bytes are written here: a full disk shows now, not never
+    if (!out) {
+      const int error = errno;  // of the failed write (ENOSPC, EFBIG under a file-size limit)
+      fs::remove(tmp, ec);      // no half-written temporary left behind
+      throw std::invalid_argument("cannot write " + path + ": write failed (" + std::strerror(error) + ")");
+    }
   }
   fs::rename(tmp, target, ec);
   if (ec) {

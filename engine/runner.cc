@@ -124,6 +124,17 @@ std::unique_ptr<TrialSource> SuiteTrialSource(const Suite& suite, const robot_mo
   return std::make_unique<SuiteTrials>(suite, model, robot_sidecar);
 }
 
+fs::path DisplacedResultsPath(const fs::path& out) {
+  return out.parent_path() / ("." + out.filename().string() + ".previous");
+}
+
+bool RestoreDisplacedResults(const fs::path& out) {
+  const fs::path previous = DisplacedResultsPath(out);
+  if (fs::exists(fs::symlink_status(out)) || !fs::exists(fs::symlink_status(previous))) return false;
+  fs::rename(previous, out);
+  return true;
+}
+
 SuiteRunResult RunSuite(const Suite& suite, const robot_model::RobotModel& model, const SuiteRunOptions& o,
                         const Executor& executor, const std::function<void(const SuiteRunEvent&)>& events) {
   const auto emit = [&](SuiteRunEvent e) {
@@ -138,6 +149,7 @@ SuiteRunResult RunSuite(const Suite& suite, const robot_model::RobotModel& model
   if (out.filename().empty()) out = out.parent_path();
   const fs::path staging = out.parent_path() / ("." + out.filename().string() + ".partial");
   const nlohmann::json manifest = SuiteManifest(suite, o.robot_sidecar);
+  RestoreDisplacedResults(out);
 
   // Resume, or start afresh.
   if (fs::exists(staging)) {
@@ -157,7 +169,12 @@ SuiteRunResult RunSuite(const Suite& suite, const robot_model::RobotModel& model
       fs::remove_all(staging);
     }
   }
-  fs::create_directories(staging);
+  std::error_code made;
+  fs::create_directories(staging, made);
+  if (made) {
+    throw std::invalid_argument("output " + out.string() + ": cannot create its staging directory " + staging.string() +
+                                " (" + made.message() + ")");
+  }
   if (!fs::exists(staging / kManifest)) WriteFileAtomically((staging / kManifest).string(), manifest.dump(2) + "\n");
 
   nlohmann::json context = ContextBlock(o.threads, suite.seed);
@@ -231,9 +248,14 @@ SuiteRunResult RunSuite(const Suite& suite, const robot_model::RobotModel& model
   WriteFileAtomically((staging / "summary.json").string(), result.doc.dump(2) + "\n");
   WriteFileAtomically((staging / "table.md").string(), SuiteTableMarkdown(suite, summaries, comparisons));
 
-  // Into place.
-  fs::remove_all(out);
+  // Into place: the previous results are moved aside, the staging directory renamed to `out`,
+  // the previous results removed. A kill between the two renames leaves the previous results in
+  // .<name>.previous, which the next run puts back (RestoreDisplacedResults) before it resumes.
+  const fs::path previous = DisplacedResultsPath(out);
+  fs::remove_all(previous);
+  if (fs::exists(fs::symlink_status(out))) fs::rename(out, previous);
   fs::rename(staging, out);
+  fs::remove_all(previous);
   fs::remove(out / kManifest);
   for (const SuiteCondition& c : suite.conditions) fs::remove(out / c.condition.name / kDoneMarker);
   result.out = out.string();

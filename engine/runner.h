@@ -4,13 +4,18 @@
 //
 // Robustness: everything is written into a staging directory next to the output
 // (.<name>.partial) and renamed into place only when the whole suite is done, so a reader
-// never finds partial results looking complete. A condition in the staging directory counts
+// never finds partial results looking complete. Earlier results in the output directory stay
+// untouched until then: they are moved aside (.<name>.previous) just before the rename and
+// removed after it; a run killed in between leaves them there, and the next run puts them back
+// before it resumes. A file that cannot be written (a full disk) is a one-line
+// std::invalid_argument; the staging directory keeps every finished condition. A condition in the staging directory counts
 // as done once its marker file exists (written last). An interrupted run, started again with
 // the same suite, binary and data files (the manifest), resumes at the first unfinished
 // condition; if any of them changed it starts afresh. Trials depend only on the suite, the
 // condition, the trial index and the code, so a resumed run ends with byte-identical files.
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
@@ -52,6 +57,12 @@ struct SuiteRunResult {
   int run = 0, resumed = 0;                 // conditions run now / kept from an earlier run
   double elapsed_s = 0;
 };
+
+// Where the results in `out` wait while a finished run moves its own into place:
+// <parent>/.<name>.previous.
+std::filesystem::path DisplacedResultsPath(const std::filesystem::path& out);
+// Puts results a killed run left aside back into `out` if `out` does not exist; true if it did.
+bool RestoreDisplacedResults(const std::filesystem::path& out);
 
 // The manifest of a run: what the results depend on besides the suite (this binary and the
 // data files read at run time: the robot description, the key-frame kick).

@@ -72,8 +72,10 @@ struct FigureFiles {
 };
 
 // Writes the figure's files for `stem` (a path without extension, see above). Throws
-// std::invalid_argument for a series whose x and y lengths differ and std::runtime_error if
-// the CSV or script cannot be written; never throws because of gnuplot.
+// std::invalid_argument for a series whose x and y lengths differ and when the CSV or script
+// cannot be written or its directory made (a full disk, a path through a file: errors the user
+// mends, with the system's reason), and when gnuplot leaves a truncated PNG (its cairo terminal
+// exits 0 on a full disk); never throws because gnuplot is missing or fails.
 FigureFiles WriteFigure(const Figure& figure, const std::filesystem::path& stem,
                         const RenderOptions& options = {});
 

@@ -121,6 +121,26 @@ TEST(FigureTest, FailingGnuplotIsReported) {
   std::filesystem::remove_all(dir);
 }
 
+// gnuplot's cairo terminal exits 0 after a failed write (a full disk) and leaves a truncated
+// PNG; a stand-in gnuplot that does just that: the figure is an error, and no PNG is left.
+TEST(FigureTest, ATruncatedPngIsAWriteError) {
+  const auto dir = TempDir("truncated");
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path fake = dir / "gnuplot_full_disk.sh";
+  std::ofstream(fake) << "#!/bin/sh\nprintf '\\211PNG\\r\\n' > \"${1%.gp}.png\"\n";
+  std::filesystem::permissions(fake, std::filesystem::perms::owner_all);
+  RenderOptions options;
+  options.gnuplot = fake.string();
+  try {
+    WriteFigure(Example(), dir / "f", options);
+    ADD_FAILURE() << "a truncated PNG was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("f.png (gnuplot wrote a truncated file"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "f.png"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(FigureTest, RendersPngOfTheRequestedSizeWhenGnuplotExists) {
   ASSERT_TRUE(FindGnuplot()) << "gnuplot is not on PATH (scripts/install_deps.sh installs gnuplot-nox)";
   const auto dir = TempDir("render");
