@@ -79,3 +79,9 @@ add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)
+
+# libFuzzer targets of every reader (fuzz/; `make fuzz` builds them with clang in build-fuzz).
+option(KICKBENCH_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang and -fsanitize=fuzzer-no-link)" OFF)
+if(KICKBENCH_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -5,7 +5,7 @@ BUILD      ?= build
 BUILD_TYPE ?= Release
 JOBS       ?= $(shell nproc)
 
-.PHONY: all deps configure build build-cli test experiments gate battery bench sanitize tsan clean
+.PHONY: all deps configure build build-cli test experiments gate battery bench sanitize tsan fuzz fuzz-build clean
 
 all: build
 
@@ -50,14 +50,14 @@ battery: build
 bench: build
 	@for b in $(BUILD)/bench/*_bench; do echo "== $$b"; $$b; done
 
-# AddressSanitizer + UndefinedBehaviorSanitizer: a separate build in build-sanitize, then every
-# test (docs/testing.md). Any report fails the run.
+# AddressSanitizer + UndefinedBehaviorSanitizer: a separate build in build-sanitize (the tests
+# and the binary, no benchmarks), then every test (docs/testing.md). Any report fails the run.
 SANITIZE_FLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 sanitize: deps
 	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" > build-sanitize.configure.log 2>&1 \
 	  || { cat build-sanitize.configure.log; exit 1; }
-	@cmake --build build-sanitize -j $(JOBS)
+	@cmake --build build-sanitize -j $(JOBS) --target all_tests
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir build-sanitize --output-on-failure -j $(JOBS)
 
@@ -69,5 +69,20 @@ tsan: deps
 	@cmake --build build-tsan -j $(JOBS) --target kickbench
 	@TSAN_OPTIONS=halt_on_error=1 build-tsan/kickbench kick --trials 30 --threads 2 --out build-tsan/tsan_kick
 
+# libFuzzer on every reader (fuzz/, docs/testing.md): clang-14 with ASan + UBSan in build-fuzz,
+# then each target for FUZZ_SECONDS (default 60) on a seed corpus made from the repository's
+# files (scripts/fuzz.sh). Any crash, exception other than an input error, hang or leak fails.
+FUZZ_SECONDS ?= 60
+FUZZ_FLAGS = -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+fuzz-build: deps
+	@cmake -S . -B build-fuzz -DKICKBENCH_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" \
+	  > build-fuzz.configure.log 2>&1 || { cat build-fuzz.configure.log; exit 1; }
+	@cmake --build build-fuzz -j $(JOBS) --target fuzz_targets
+
+fuzz: fuzz-build
+	@scripts/fuzz.sh build-fuzz $(FUZZ_SECONDS)
+
 clean:
-	rm -rf $(BUILD) $(BUILD).configure.log build-sanitize build-sanitize.configure.log build-tsan build-tsan.configure.log
+	rm -rf $(BUILD) $(BUILD).configure.log build-sanitize build-sanitize.configure.log build-tsan build-tsan.configure.log \
+	  build-fuzz build-fuzz.configure.log

@@ -11,6 +11,7 @@ packages=(
   liburdfdom-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libceres-dev libnlopt-dev gnuplot-nox
   libopenmpi-dev openmpi-bin
+  clang-14 libclang-rt-14-dev   # make fuzz: libFuzzer and the sanitizers' runtimes
 )
 
 missing=()

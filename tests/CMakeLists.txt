@@ -1,5 +1,8 @@
 # tests/: GoogleTest, one executable per folder it mirrors.
 include(GoogleTest)
+# Every test executable and the binary the CLI tests run (what ctest needs; `make sanitize`
+# builds this and no benchmarks).
+add_custom_target(all_tests)
 function(kickbench_test_folder folder)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
   if(NOT srcs)
@@ -12,6 +15,7 @@ function(kickbench_test_folder folder)
     KICKBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     KICKBENCH_BINARY="$<TARGET_FILE:kickbench>")
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  add_dependencies(all_tests ${target})
 endfunction()
 
 kickbench_test_folder(text kb_text)
@@ -28,6 +32,7 @@ kickbench_test_folder(apps kb_harness kb_stats nlohmann_json::nlohmann_json)
 # the build has MPI, and skip otherwise.
 if(TARGET apps_tests)
   add_dependencies(apps_tests kickbench)
+  add_dependencies(all_tests kickbench)
   if(MPI_CXX_FOUND)
     target_compile_definitions(apps_tests PRIVATE KICKBENCH_HAVE_MPI=1 KICKBENCH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   else()

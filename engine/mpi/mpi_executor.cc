@@ -264,7 +264,7 @@ std::vector<harness::TrialOutcome> LeadExecutor::Run(const robot_model::RobotMod
   for (const Worker& w : s.workers) {
     if (!w.failed.empty()) throw std::invalid_argument(w.failed);
   }
-  s.job.emplace();
+  s.job.emplace(Job{});  // (not emplace(): clang 14 rejects it for a nested struct with member initializers)
   Job& job = *s.job;
   job.id = ++s.jobs;
   job.specs = &specs;
