@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "robot_model/toml_reader.h"
+#include "text/echo.h"
 
 namespace kickbench::kickstack {
 namespace {
@@ -14,6 +15,9 @@ namespace {
 using robot_model::TomlTableReader;
 
 [[noreturn]] void Fail(const std::string& message) { throw std::invalid_argument(message); }
+
+constexpr double kMaxPhaseDuration_s = 10.0;
+constexpr double kMaxKickDuration_s = 60.0;
 
 constexpr double kMm = 1e-3;
 
@@ -62,6 +66,9 @@ KeyframeKick ParseKeyframeKick(std::string_view toml_text, const std::string& so
     p.name = NonEmptyString(ph, "name");
     if (!names.insert(p.name).second) ph.Fail("name", "a name not used by an earlier phase");
     p.duration_s = ph.PositiveNumber("duration_s");
+    // A kick phase lasts tenths of a second; the bound keeps the sampled trajectory (100 samples
+    // per second) small: a 12,000 s phase took minutes and gigabytes (found by fuzzing).
+    if (p.duration_s > kMaxPhaseDuration_s) ph.Fail("duration_s", "a duration of at most 10 s (one kick phase)");
     const TomlTableReader foot = ph.Table("kick_foot");
     p.kick_foot_control_m = Vector3FromMm(foot, "control_point_mm");
     p.kick_foot_end_m = Vector3FromMm(foot, "end_position_mm");
@@ -70,6 +77,9 @@ KeyframeKick ParseKeyframeKick(std::string_view toml_text, const std::string& so
     kick.phases.push_back(p);
   }
   top.RejectUnknown();
+  if (kick.duration_s() > kMaxKickDuration_s) {
+    top.Fail("phase", "phases of at most 60 s in all", text::Number(kick.duration_s()) + " s");
+  }
   return kick;
 }
 

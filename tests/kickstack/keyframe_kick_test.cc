@@ -180,6 +180,10 @@ const BadEdit kBadEdits[] = {
      "bad.toml:14: key 'phase[1].duration_s': expected a number > 0, got floating-point -0.5"},
     {"duration_s = 0.46", "duration_s = 0",
      "bad.toml:14: key 'phase[1].duration_s': expected a number > 0, got integer 0"},
+    // Found by fuzzing: a 12,020 s phase (sampling it at 100 Hz took minutes).
+    {"duration_s = 0.46", "duration_s = 12020",
+     "bad.toml:14: key 'phase[1].duration_s': expected a duration of at most 10 s (one kick phase), got integer "
+     "12020"},
     {"duration_s = 0.46", "duration_s = inf",
      "bad.toml:14: key 'phase[1].duration_s': expected a finite number, got floating-point inf"},
     {"duration_s = 0.46", "duration_s = 9007199254740993",
@@ -192,6 +196,16 @@ const BadEdit kBadEdits[] = {
     {"name = \"b\"", "name = \"a\"",
      "bad.toml:13: key 'phase[1].name': expected a name not used by an earlier phase, got string 'a'"},
 };
+
+// Phases of at most 10 s each, but more than 60 s in all: refused as a whole.
+TEST(KeyframeKickTest, AKickOfMoreThanAMinuteIsRefused) {
+  std::string text = Replace(kValid, "duration_s = 0.46", "duration_s = 9");
+  for (const char* name : {"c", "d", "e", "f", "g", "h"}) {
+    text += std::string("[[phase]]\nname = \"") + name +
+            "\"\nduration_s = 9\n[phase.kick_foot]\ncontrol_point_mm = [0, 0, 0]\nend_position_mm = [0, 0, 0]\n";
+  }
+  EXPECT_EQ(ErrorOf(text), "bad.toml:6: key 'phase': expected phases of at most 60 s in all, got 63.5 s");
+}
 
 TEST(KeyframeKickTest, MalformedFilesGiveOneLineErrors) {
   for (const BadEdit& e : kBadEdits) EXPECT_EQ(ErrorOf(Replace(kValid, e.from, e.to)), e.message) << e.to;
