@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -21,6 +22,7 @@ extern char** environ;
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace kickbench::apps::testing {
 
@@ -59,6 +61,25 @@ inline std::string ReadAll(const std::filesystem::path& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// Every regular file under `dir` (none if it does not exist) by path relative to it, with its
+// bytes; with `without_context`, each summary.json without its context block (date, host, code
+// version): what a rerun or a resumed run reproduces byte for byte.
+inline std::map<std::string, std::string> FilesUnder(const std::filesystem::path& dir, bool without_context) {
+  std::map<std::string, std::string> files;
+  if (!std::filesystem::exists(dir)) return files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    std::string bytes = ReadAll(e.path());
+    if (without_context && e.path().filename() == "summary.json") {
+      nlohmann::json j = nlohmann::json::parse(bytes);
+      j.erase("context");
+      bytes = j.dump();
+    }
+    files[std::filesystem::relative(e.path(), dir).string()] = bytes;
+  }
+  return files;
 }
 
 class CliTest : public ::testing::Test {

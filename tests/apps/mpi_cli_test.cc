@@ -46,23 +46,8 @@ kick = "keyframe"
 leg = "right"
 )";
 
-// Every file of a results directory, by path relative to it, with its bytes; summary.json
-// without its context block (date, host, code version).
-std::map<std::string, std::string> Files(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (!e.is_regular_file()) continue;
-    const std::string name = fs::relative(e.path(), dir).string();
-    std::string bytes = ReadAll(e.path());
-    if (e.path().filename() == "summary.json") {
-      nlohmann::json j = nlohmann::json::parse(bytes);
-      j.erase("context");
-      bytes = j.dump();
-    }
-    files[name] = bytes;
-  }
-  return files;
-}
+// Every file of a results directory with its bytes, summary.json without its context block.
+std::map<std::string, std::string> Files(const fs::path& dir) { return testing::FilesUnder(dir, true); }
 
 class MpiCliTest : public testing::CliTest {
  protected:

@@ -48,24 +48,11 @@ kick = "keyframe"
 leg = "right"
 )";
 
-// Every regular file under `dir` by relative path, with its bytes.
-std::map<std::string, std::string> Snapshot(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  if (!fs::exists(dir)) return files;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = ReadAll(e.path());
-  }
-  return files;
-}
-
-// The files of a suite result that do not carry the date and host (summary.json's context
-// does): what a resumed run must reproduce byte for byte.
-std::map<std::string, std::string> Reproducible(std::map<std::string, std::string> files) {
-  for (auto it = files.begin(); it != files.end();) {
-    it = it->first.find("summary.json") != std::string::npos ? files.erase(it) : std::next(it);
-  }
-  return files;
-}
+// Every file under `dir` with its bytes, as they are.
+std::map<std::string, std::string> Snapshot(const fs::path& dir) { return testing::FilesUnder(dir, false); }
+// The same with each summary.json's context block (date, host) left out: what a resumed run
+// must reproduce byte for byte.
+std::map<std::string, std::string> Reproducible(const fs::path& dir) { return testing::FilesUnder(dir, true); }
 
 // The files of `a` and `b` that differ or exist in one only ("" when equal): names, not bytes
 // (the figures are PNGs).
@@ -112,11 +99,10 @@ class OutputFaults : public testing::CliTest {
     return r;
   }
 
-  // Runs `suite` into `out` to the end; its files.
-  std::map<std::string, std::string> RunToEnd(const std::string& suite, const fs::path& out) {
+  // Runs `suite` into `out` to the end.
+  void RunToEnd(const std::string& suite, const fs::path& out) {
     const RunResult r = Run("run '" + suite + "' --threads 2 --out '" + out.string() + "'");
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    return Snapshot(out);
   }
 };
 
@@ -132,10 +118,12 @@ TEST_F(OutputFaults, AnOutputDirectoryThatCannotBeMadeIsAOneLineError) {
 
 TEST_F(OutputFaults, AFullDiskIsAOneLineErrorAndTheRunResumes) {
   const fs::path out = dir_ / "out";
-  const std::map<std::string, std::string> before = RunToEnd(Write("before.toml", kBefore), out);
+  RunToEnd(Write("before.toml", kBefore), out);
+  const std::map<std::string, std::string> before = Snapshot(out);
   ASSERT_TRUE(before.count("trials.csv"));
   const std::string after = Write("after.toml", kAfter);
-  const std::map<std::string, std::string> uninterrupted = Reproducible(RunToEnd(after, dir_ / "whole"));
+  RunToEnd(after, dir_ / "whole");
+  const std::map<std::string, std::string> uninterrupted = Reproducible(dir_ / "whole");
 
   // 1500 bytes: the manifest fits, a condition's summary.json does not.
   const RunResult full = RunWithFileSizeLimit({"run", after, "--threads", "2", "--out", out.string()}, 1500);
@@ -151,19 +139,21 @@ TEST_F(OutputFaults, AFullDiskIsAOneLineErrorAndTheRunResumes) {
   }
 
   // With space again the staged run resumes to what an uninterrupted run writes.
-  EXPECT_EQ(Differences(Reproducible(RunToEnd(after, out)), uninterrupted), "");
+  RunToEnd(after, out);
+  EXPECT_EQ(Differences(Reproducible(out), uninterrupted), "");
   EXPECT_FALSE(fs::exists(staging));
 }
 
 TEST_F(OutputFaults, AKillAtAnyPointLeavesThePreviousResultsOrTheNewOnes) {
   const fs::path out = dir_ / "out";
   const std::string before_suite = Write("before.toml", kBefore);
-  const std::map<std::string, std::string> before = RunToEnd(before_suite, out);
+  RunToEnd(before_suite, out);
+  const std::map<std::string, std::string> before = Snapshot(out);
   const std::string after = Write("after.toml", kAfter);
   const auto t0 = std::chrono::steady_clock::now();
-  const std::map<std::string, std::string> complete = RunToEnd(after, dir_ / "whole");
+  RunToEnd(after, dir_ / "whole");
   const double whole_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::map<std::string, std::string> uninterrupted = Reproducible(complete);
+  const std::map<std::string, std::string> uninterrupted = Reproducible(dir_ / "whole");
 
   fs::copy(out, dir_ / "before_copy", fs::copy_options::recursive);
 
@@ -184,12 +174,12 @@ TEST_F(OutputFaults, AKillAtAnyPointLeavesThePreviousResultsOrTheNewOnes) {
     int status = 0;
     ::waitpid(pid, &status, 0);
     killed += WIFSIGNALED(status) ? 1 : 0;
-    const std::map<std::string, std::string> now = Snapshot(out);
-    if (Reproducible(now) != uninterrupted) {
-      EXPECT_EQ(Differences(now, before), "") << "kill " << k << ": results neither old nor new";
+    if (Reproducible(out) != uninterrupted) {
+      EXPECT_EQ(Differences(Snapshot(out), before), "") << "kill " << k << ": results neither old nor new";
     }
     staged += fs::exists(dir_ / ".out.partial") ? 1 : 0;
-    EXPECT_EQ(Differences(Reproducible(RunToEnd(after, out)), uninterrupted), "") << "kill " << k;
+    RunToEnd(after, out);
+    EXPECT_EQ(Differences(Reproducible(out), uninterrupted), "") << "kill " << k;
     EXPECT_FALSE(fs::exists(dir_ / ".out.partial")) << "kill " << k;
     EXPECT_FALSE(fs::exists(dir_ / ".out.previous")) << "kill " << k;
   }
