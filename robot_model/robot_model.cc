@@ -7,17 +7,20 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <toml++/toml.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "robot_model/toml_reader.h"
+#include "text/echo.h"
 
 namespace kickbench::robot_model {
 namespace {
@@ -61,6 +64,41 @@ std::vector<std::string> JointOrderInFile(const std::string& xml) {
     names.push_back((*it)[1]);
   }
   return names;
+}
+
+// urdfdom links its tree from the joints (shared pointers from parent to child) before it
+// checks it, and leaks that tree when the check fails: a joint whose child is its own parent,
+// a link with two parent joints, joints in a cycle (found by fuzzing). Refused here first, with
+// the XML parser urdfdom uses (TinyXML); anything else malformed is left to urdfdom.
+void CheckJointsFormATree(const std::string& xml, const std::string& urdf_path) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  const TiXmlElement* robot = doc.Error() ? nullptr : doc.FirstChildElement("robot");
+  if (robot == nullptr) return;
+  std::map<std::string, std::string> parent_of;  // child link -> parent link
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j != nullptr; j = j->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = j->FirstChildElement("parent");
+    const TiXmlElement* child = j->FirstChildElement("child");
+    const char* parent_link = parent != nullptr ? parent->Attribute("link") : nullptr;
+    const char* child_link = child != nullptr ? child->Attribute("link") : nullptr;
+    if (parent_link == nullptr || child_link == nullptr) continue;
+    const char* name = j->Attribute("name");
+    const std::string where = "URDF " + urdf_path + ": joint " + text::Quote(name != nullptr ? name : "");
+    if (std::string(parent_link) == child_link) {
+      Fail(where + ": expected a child link other than its parent, got " + text::Quote(child_link) + " for both");
+    }
+    if (!parent_of.emplace(child_link, parent_link).second) {
+      Fail(where + ": expected each link to be the child of one joint, got a second parent for link " +
+           text::Quote(child_link));
+    }
+  }
+  for (const auto& [link, parent] : parent_of) {
+    std::string at = link;
+    for (size_t steps = 0; parent_of.count(at) != 0; ++steps) {
+      if (steps > parent_of.size()) Fail("URDF " + urdf_path + ": the joints form a cycle through link " + text::Quote(link));
+      at = parent_of.at(at);
+    }
+  }
 }
 
 // The sidecar's TOML document; a syntax error names the file and the line.
@@ -220,6 +258,7 @@ void RobotModel::AddPose(const std::string& name, const Eigen::VectorXd& q) {
 RobotModel LoadRobotModel(const std::string& urdf_path, const std::string& sidecar_path) {
   // --- URDF ---
   const std::string xml = ReadFile(urdf_path, "URDF");
+  CheckJointsFormATree(xml, urdf_path);
   CapturingOutputHandler handler;
   console_bridge::useOutputHandler(&handler);
   urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);

@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config
   libbullet-dev libeigen3-dev libboost-math-dev libtbb-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
-  liburdfdom-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  liburdfdom-dev libtinyxml-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libceres-dev libnlopt-dev gnuplot-nox
   libopenmpi-dev openmpi-bin
   clang-14 libclang-rt-14-dev   # make fuzz: libFuzzer and the sanitizers' runtimes

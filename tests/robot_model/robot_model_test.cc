@@ -139,6 +139,16 @@ TEST(RobotModelErrors, UrdfLinkWithoutMass) {
   EXPECT_THAT(msg, HasSubstr("LTibia"));
 }
 
+// Found by fuzzing: urdfdom leaked its link tree when a joint's child was its own parent (or a
+// link had two parents) and parseURDF then failed; such joints are refused before urdfdom runs.
+TEST(RobotModelErrors, UrdfJointsThatDoNotFormATree) {
+  EXPECT_EQ(LoadErrorAfterEdit("nao_v5.urdf", R"(<child link="RTibia"/>)", R"(<child link="RThigh"/>)"),
+            "URDF nao_v5.urdf: joint 'RKneePitch': expected a child link other than its parent, got 'RThigh' for both");
+  EXPECT_EQ(LoadErrorAfterEdit("nao_v5.urdf", R"(<child link="RTibia"/>)", R"(<child link="LTibia"/>)"),
+            "URDF nao_v5.urdf: joint 'RKneePitch': expected each link to be the child of one joint, got a second "
+            "parent for link 'LTibia'");
+}
+
 // Sidecar errors are one line "file:line: key '<dotted key>': expected ..., got ..."
 // (robot_model/toml_reader.h).
 TEST(RobotModelErrors, SidecarUnknownKey) {
