@@ -41,11 +41,12 @@ gate: build-cli
 # The discrepancy workflow's full battery (docs/discrepancy.md): effects hidden in synthetic
 # data, the verdicts scored; results/discrepancy_battery/battery.md, then REPORT.md refreshed.
 # BATTERY_ARGS: e.g. --per-effect 3 --nulls 6 --outside 3 --kinds joints,ball,kicks.
-BATTERY_ARGS ?= --per-effect 1 --nulls 2 --outside 1 --kinds joints,ball
+BATTERY_ARGS ?= --per-effect 1 --nulls 2 --outside 1 --kinds joints,ball --seed 2026
 battery: build
 	@$(BUILD)/battery/discrepancy_battery --out results/discrepancy_battery $(BATTERY_ARGS)
-	@$(BUILD)/kickbench report --results results --suites $$(for s in experiments/table*.toml \
-	  $$(ls experiments/*.toml | grep -v '/table'); do basename $$s .toml; done | paste -sd, -)
+	@$(BUILD)/kickbench report --results results --suites "$$(for s in experiments/table*.toml \
+	  $$(ls experiments/*.toml | grep -v '/table'); do n=$$(basename $$s .toml); \
+	  [ -f results/$$n/table.md ] && echo $$n; done | paste -sd, -)"
 
 bench: build
 	@for b in $(BUILD)/bench/*_bench; do echo "== $$b"; $$b; done
