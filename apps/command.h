@@ -47,6 +47,13 @@ inline CLI::Option* AddRobotOption(CLI::App* command, std::string* sidecar_path)
                              "Robot sidecar TOML (default: the NAO V5 in robot_model/data)");
 }
 
+// The `--mpi` flag of a command that runs many trials (apps/output.h: RunOnExecutor).
+inline CLI::Option* AddMpiFlag(CLI::App* command, bool* mpi) {
+  return command->add_flag("--mpi", *mpi,
+                           "Run the kicks under MPI (mpirun/srun; every rank with the same options, --threads per "
+                           "rank); rank 0 writes (docs/mpi.md)");
+}
+
 // A seed option's check: a whole number in [0, 2^64 - 1] (not "-1", which an unsigned option
 // would wrap, nor 2^64 and beyond).
 inline CLI::Validator SeedValidator() {

@@ -25,10 +25,10 @@ struct DiscrepancyOptions {
   int threads = 0;
   bool json = false;
   bool quiet = false;
+  bool mpi = false;
 };
 
-int RunDiscrepancyCommand(const DiscrepancyOptions& o) {
-  CheckThreadsOption(o.threads);
+int RunDiscrepancyCommand(const DiscrepancyOptions& o, const engine::Executor& executor) {
   const robot_model::RobotModel model = LoadRobotOption(o.robot);
   const engine::DiscrepancyPlan plan = engine::LoadDiscrepancyPlan(o.plan, model);
   WarnIfNotRelease();
@@ -40,7 +40,7 @@ int RunDiscrepancyCommand(const DiscrepancyOptions& o) {
   };
   tbb::task_arena arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
   engine::DiscrepancyResult r;
-  arena.execute([&] { r = engine::RunDiscrepancy(model, plan, engine::ThreadExecutor(o.threads), progress); });
+  arena.execute([&] { r = engine::RunDiscrepancy(model, plan, executor, progress); });
   engine::WriteDiscrepancy(o.out, plan, r, context);
   if (o.json) {
     std::cout << engine::DiscrepancyJson(plan, r).dump(2) << "\n";
@@ -49,6 +49,19 @@ int RunDiscrepancyCommand(const DiscrepancyOptions& o) {
                 o.out.c_str());
   }
   return 0;
+}
+
+// --mpi: rank 0 runs the workflow, the other ranks its simulated kicks (the log and track
+// replays stay on rank 0's threads; engine/mpi/mpi_executor.h).
+int RunDiscrepancyCommand(const DiscrepancyOptions& o) {
+  CheckThreadsOption(o.threads);
+  return RunOnExecutor(
+      o.mpi, o.threads, [&](const engine::Executor& executor) { return RunDiscrepancyCommand(o, executor); },
+      [&] {
+        const robot_model::RobotModel model = LoadRobotOption(o.robot);
+        return engine::DiscrepancyTrialSource(engine::LoadDiscrepancyPlan(o.plan, model), model,
+                                              RobotSidecarPath(o.robot));
+      });
 }
 
 }  // namespace
@@ -62,6 +75,7 @@ void RegisterDiscrepancyCommand(CLI::App& app, CommandRegistry& registry) {
   c->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str();
   c->add_flag("--json", o->json, "Print discrepancy.json instead of the four steps");
   c->add_flag("--quiet", o->quiet, "No progress lines on stderr");
+  AddMpiFlag(c, &o->mpi);
   AddRobotOption(c, &o->robot);
   registry.Add(c, [o] { return RunDiscrepancyCommand(*o); });
 }

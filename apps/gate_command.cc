@@ -16,7 +16,6 @@
 #include "apps/command.h"
 #include "apps/output.h"
 #include "engine/gate.h"
-#include "engine/mpi/mpi_executor.h"
 
 namespace kickbench::apps {
 namespace {
@@ -61,9 +60,8 @@ int RunGateCommand(const GateCommandOptions& o, const engine::Executor& executor
 
 // --mpi: rank 0 runs the gate, the other ranks its kicks (engine/mpi/mpi_executor.h).
 int RunGateCommand(const GateCommandOptions& o) {
-  if (!o.mpi) return RunGateCommand(o, engine::ThreadExecutor(o.threads));
-  return engine::RunDistributed(
-      {.threads = o.threads}, [&](const engine::Executor& executor) { return RunGateCommand(o, executor); }, [&] {
+  return RunOnExecutor(
+      o.mpi, o.threads, [&](const engine::Executor& executor) { return RunGateCommand(o, executor); }, [&] {
         const std::vector<std::string> engine = o.update_baseline ? std::vector<std::string>{} : o.run.engine;
         return engine::GateTrialSource(engine::LoadGate(o.gate), LoadRobotOption(o.robot), RobotSidecarPath(o.robot),
                                        engine);

@@ -22,6 +22,8 @@
 #include "engine/results.h"
 #include "engine/trace.h"
 #include "engine/effects_file.h"
+#include "engine/runner.h"
+#include "engine/trial_source.h"
 #include "engine/world_settings.h"
 #include "harness/trial.h"
 #include "robot_model/robot_model.h"
@@ -60,9 +62,12 @@ struct KickOptions {
   int solver_iterations = harness::WorldConfig{}.solver_iterations;
   bool no_fast_forward = false;
   double physics_step_ms = harness::WorldConfig{}.physics_step * 1e3;
+  bool mpi = false;
 };
 
-int RunKick(const KickOptions& o) {
+// The condition the options describe (every option checked; the effects' joint names are
+// checked against the robot by RunKick).
+engine::KickCondition KickConditionOf(const KickOptions& o) {
   engine::KickCondition condition;
   condition.kick = engine::ParseKickType("--kick", o.kick);
   condition.leg = engine::ParseLeg("--leg", o.leg);
@@ -114,15 +119,19 @@ int RunKick(const KickOptions& o) {
     return option;
   });
   CheckThreadsOption(o.threads);
-  WarnIfNotRelease();
-  const robot_model::RobotModel model =
-      LoadRobotOption(o.robot);
-  const std::string out = o.out.empty() ? "results/kick_" + condition.name : o.out;
   if (!o.effects_file.empty()) {
     condition.effects = engine::LoadEffectsFile(o.effects_file);
     condition.effects_file = o.effects_file;
-    engine::ConditionWorld(condition, model);  // joint names checked before the kicks run
   }
+  return condition;
+}
+
+int RunKick(const KickOptions& o, const engine::Executor& executor) {
+  const engine::KickCondition condition = KickConditionOf(o);
+  WarnIfNotRelease();
+  const robot_model::RobotModel model = LoadRobotOption(o.robot);
+  const std::string out = o.out.empty() ? "results/kick_" + condition.name : o.out;
+  engine::ConditionWorld(condition, model);  // the effects' joint names checked before the kicks run
   const engine::KickSetup setup(model);
 
   const bool tty = ::isatty(2);
@@ -130,7 +139,7 @@ int RunKick(const KickOptions& o) {
     if (tty) std::fprintf(stderr, "\r%s: %d/%d kicks", condition.name.c_str(), done, o.trials);
   };
   const auto start = std::chrono::steady_clock::now();
-  const auto outcomes = engine::RunCondition(model, setup, condition, o.trials, o.seed, engine::ThreadExecutor(o.threads), progress);
+  const auto outcomes = engine::RunCondition(model, setup, condition, o.trials, o.seed, executor, progress);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (tty) std::fprintf(stderr, "\n");
   nlohmann::json context = ContextBlock(o.threads, o.seed);
@@ -154,6 +163,20 @@ int RunKick(const KickOptions& o) {
   return 0;
 }
 
+// --mpi: rank 0 runs the command, the other ranks its kicks (engine/mpi/mpi_executor.h).
+int RunKick(const KickOptions& o) {
+  return RunOnExecutor(
+      o.mpi, o.threads, [&](const engine::Executor& executor) { return RunKick(o, executor); },
+      [&] {
+        const engine::KickCondition c = KickConditionOf(o);
+        const std::string fingerprint = engine::ConditionsManifest({&c}, RobotSidecarPath(o.robot)).dump();
+        return engine::ConditionTrialSource(LoadRobotOption(o.robot), fingerprint, [c, &o](const std::string& name) {
+          if (name != c.name) throw std::invalid_argument("kick: expected condition '" + c.name + "', got '" + name + "'");
+          return engine::NamedCondition{c, o.seed};
+        });
+      });
+}
+
 }  // namespace
 
 void RegisterKickCommand(CLI::App& app, CommandRegistry& registry) {
@@ -174,6 +197,7 @@ void RegisterKickCommand(CLI::App& app, CommandRegistry& registry) {
   kick->add_option("--trace-trial", o->trace_trial, "Trace this trial instead of trial 0 (implies --trace)")
       ->check(SeedValidator());
   kick->add_flag("--json", o->json, "Print summary.json on stdout");
+  AddMpiFlag(kick, &o->mpi);
   AddRobotOption(kick, &o->robot);
   kick->add_option("--actuation", o->actuation,
                    "Servo model: dc_motor (DC-motor torques on the torque-speed line, the default) or "

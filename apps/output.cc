@@ -13,6 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/mpi/mpi_executor.h"
+
 namespace kickbench::apps {
 
 void CheckThreadsOption(int threads) {
@@ -34,6 +36,12 @@ std::string TakeBuildWarning() {
   build_warning_due = false;
   return std::string("kickbench: WARNING: this is a ") + KICKBENCH_BUILD_TYPE +
          " build; timings and speed figures are not representative\n";
+}
+
+int RunOnExecutor(bool mpi, int threads, const std::function<int(const engine::Executor&)>& lead,
+                  const std::function<std::unique_ptr<engine::TrialSource>()>& source) {
+  if (!mpi) return lead(engine::ThreadExecutor(threads));
+  return engine::RunDistributed({.threads = threads}, lead, source);
 }
 
 std::string RobotSidecarPath(const std::string& option) {

@@ -2,13 +2,17 @@
 // formatting and parsing of "x,y" options (result files: engine/files.h).
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "engine/executor.h"
 #include "engine/files.h"
+#include "engine/trial_source.h"
 #include "robot_model/robot_model.h"
 
 namespace kickbench::apps {
@@ -39,5 +43,11 @@ robot_model::RobotModel LoadRobotOption(const std::string& sidecar_path);
 // Parses "x,y" (two numbers separated by a comma) for option `option`; throws
 // std::invalid_argument naming the option and the value.
 Eigen::Vector2d ParsePair(const std::string& option, const std::string& value);
+
+// Runs a command's `lead` with a TBB executor of `threads` threads or, with `mpi` (the --mpi
+// flag, AddMpiFlag), under MPI: rank 0 runs `lead` with the MPI executor, the other ranks serve
+// the trials of `source()` (engine/mpi/mpi_executor.h, docs/mpi.md). Returns the exit status.
+int RunOnExecutor(bool mpi, int threads, const std::function<int(const engine::Executor&)>& lead,
+                  const std::function<std::unique_ptr<engine::TrialSource>()>& source);
 
 }  // namespace kickbench::apps

@@ -11,6 +11,7 @@
 #include "apps/output.h"
 #include "engine/effects_file.h"
 #include "engine/replay.h"
+#include "engine/runner.h"
 #include "engine/suite.h"
 
 namespace kickbench::apps {
@@ -26,6 +27,7 @@ struct ReplayOptions {
   std::string launch = "sliding";
   int threads = 0;
   bool json = false;
+  bool mpi = false;
 };
 
 // The overlay of --effects applied to a default world (and its JSON for the context).
@@ -88,7 +90,7 @@ int RunReplayBall(const ReplayOptions& o) {
                                     Format("%.3f", r.final_error_m) + " m");
 }
 
-int RunReplayKicks(const ReplayOptions& o) {
+int RunReplayKicks(const ReplayOptions& o, const engine::Executor& executor) {
   CheckThreadsOption(o.threads);
   const engine::Suite suite = engine::LoadSuite(o.suite);
   const std::vector<engine::MeasuredKick> kicks = engine::ReadMeasuredKicks(o.input);
@@ -106,10 +108,23 @@ int RunReplayKicks(const ReplayOptions& o) {
   }
   WarnIfNotRelease();
   const engine::KickReplay r =
-      engine::ReplayKicks(model, suite, kicks, extra, o.effects_file, engine::ThreadExecutor(o.threads));
+      engine::ReplayKicks(model, suite, kicks, extra, o.effects_file, executor);
   engine::WriteKickReplay(o.out, r, context);
   return Report(o, r.residuals, std::to_string(kicks.size()) + " measured kicks in " +
                                     std::to_string(r.conditions.size()) + " conditions");
+}
+
+// --mpi: rank 0 replays, the other ranks run its kicks (engine/mpi/mpi_executor.h).
+int RunReplayKicks(const ReplayOptions& o) {
+  CheckThreadsOption(o.threads);
+  return RunOnExecutor(
+      o.mpi, o.threads, [&](const engine::Executor& executor) { return RunReplayKicks(o, executor); },
+      [&] {
+        const engine::Suite suite = engine::LoadSuite(o.suite);
+        const harness::EffectList extra = o.effects_file.empty() ? harness::EffectList{} : engine::LoadEffectsFile(o.effects_file);
+        return engine::SuiteTrialSource(suite, LoadRobotOption(o.robot), RobotSidecarPath(o.robot), extra,
+                                        o.effects_file, suite.seed);
+      });
 }
 
 }  // namespace
@@ -137,6 +152,7 @@ void RegisterReplayCommand(CLI::App& app, CommandRegistry& registry) {
   common(kicks, "Kick outcomes CSV (condition, ball_rest_x_m, ball_rest_y_m, ...)");
   kicks->add_option("--suite", o->suite, "The suite that says what each condition was")->required();
   kicks->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str();
+  AddMpiFlag(kicks, &o->mpi);
   registry.Add(kicks, [o] { return RunReplayKicks(*o); });
 }
 

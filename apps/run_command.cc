@@ -16,7 +16,6 @@
 
 #include "apps/command.h"
 #include "apps/output.h"
-#include "engine/mpi/mpi_executor.h"
 #include "engine/results.h"
 #include "engine/runner.h"
 #include "engine/suite.h"
@@ -178,9 +177,8 @@ int RunSuiteCommand(const RunOptions& o, const engine::Executor& executor) {
 
 // --mpi: rank 0 runs the suite, the other ranks its trials (engine/mpi/mpi_executor.h).
 int RunSuiteCommand(const RunOptions& o) {
-  if (!o.mpi) return RunSuiteCommand(o, engine::ThreadExecutor(o.threads));
-  return engine::RunDistributed(
-      {.threads = o.threads}, [&](const engine::Executor& executor) { return RunSuiteCommand(o, executor); },
+  return RunOnExecutor(
+      o.mpi, o.threads, [&](const engine::Executor& executor) { return RunSuiteCommand(o, executor); },
       [&] { return engine::SuiteTrialSource(engine::LoadSuite(o.suite), LoadRobotOption(o.robot), RobotSidecarPath(o.robot)); });
 }
 

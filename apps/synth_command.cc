@@ -10,6 +10,8 @@
 #include "apps/output.h"
 #include "engine/condition.h"
 #include "engine/effects_file.h"
+#include "engine/runner.h"
+#include "engine/suite.h"
 #include "engine/synth.h"
 #include "robot_model/pt2_motor_model.h"
 #include "stats/csv_table.h"
@@ -27,6 +29,7 @@ struct SynthOptions {
   double speed_m_s = 2.0, direction_deg = 0.0;
   std::string start_m = "0.2,0";
   int threads = 0;
+  bool mpi = false;
 };
 
 harness::EffectList Effects(const SynthOptions& o) {
@@ -119,8 +122,7 @@ int RunSynthBall(const SynthOptions& o) {
   return 0;
 }
 
-int RunSynthKicks(const SynthOptions& o) {
-  CheckThreadsOption(o.threads);
+int RunSynthKicks(const SynthOptions& o, const engine::Executor& executor) {
   const engine::Suite suite = engine::LoadSuite(o.suite);
   const robot_model::RobotModel model = LoadRobotOption(o.robot);
   const harness::EffectList effects = Effects(o);
@@ -128,13 +130,24 @@ int RunSynthKicks(const SynthOptions& o) {
   harness::ApplyEffects(effects, o.effects_file, model, &check);
   WarnIfNotRelease();
   const std::vector<engine::MeasuredKick> kicks =
-      engine::SynthKicks(model, suite, effects, o.effects_file, o.seed, engine::ThreadExecutor(o.threads));
+      engine::SynthKicks(model, suite, effects, o.effects_file, o.seed, executor);
   const nlohmann::json truth = {{"kind", "kicks"}, {"suite", suite.path}, {"suite_hash", suite.hash},
                                 {"noise", "tape measure: Gaussian per axis, sd 5 mm, on rest and start positions"},
                                 {"trial_seeds", "from --seed, not the suite's seed"}};
   Write(o, engine::MeasuredKicksCsv(kicks), truth, effects);
   std::printf("synth: wrote %s (%zu kicks in %zu conditions)\n", o.out.c_str(), kicks.size(), suite.conditions.size());
   return 0;
+}
+
+// --mpi: rank 0 writes the data, the other ranks run its kicks (engine/mpi/mpi_executor.h).
+int RunSynthKicks(const SynthOptions& o) {
+  CheckThreadsOption(o.threads);
+  return RunOnExecutor(
+      o.mpi, o.threads, [&](const engine::Executor& executor) { return RunSynthKicks(o, executor); },
+      [&] {
+        return engine::SuiteTrialSource(engine::LoadSuite(o.suite), LoadRobotOption(o.robot), RobotSidecarPath(o.robot),
+                                        Effects(o), o.effects_file, o.seed);
+      });
 }
 
 }  // namespace
@@ -168,6 +181,7 @@ void RegisterSynthCommand(CLI::App& app, CommandRegistry& registry) {
   common(kicks);
   kicks->add_option("--suite", o->suite, "The suite whose conditions are kicked (its trial count each)")->required();
   kicks->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str();
+  AddMpiFlag(kicks, &o->mpi);
   registry.Add(kicks, [o] { return RunSynthKicks(*o); });
 }
 

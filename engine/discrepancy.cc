@@ -7,6 +7,8 @@
 #include "engine/discrepancy.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdio>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -25,6 +27,8 @@
 #include <tbb/parallel_for.h>
 
 #include "engine/condition.h"
+#include "engine/effects_file.h"
+#include "engine/runner.h"
 #include "engine/files.h"
 #include "engine/replay.h"
 #include "harness/random.h"
@@ -109,6 +113,93 @@ harness::EffectList Combine(const harness::EffectList& model, const harness::Eff
   }
   out.insert(out.end(), extra.begin(), extra.end());
   return out;
+}
+
+// A simulated kick condition of the workflow: dataset `di`'s condition `name` with the model's
+// overlay and `extra`, trial seeds from `seed`. Its name says all of that (the dataset, the
+// seed, each extra effect's values as the bits of the doubles), so that an MPI rank rebuilds
+// it from the name alone (DiscrepancyTrialSource); its trial seeds stay those of `name`.
+//   name@d<di>/s<seed, hex>[/<effect>=<value bits, hex>,...[:<joint>+...]]...
+std::string Hex(uint64_t v) {
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+std::string SimConditionName(size_t di, const std::string& name, const harness::EffectList& extra, uint64_t seed) {
+  std::string out = name + "@d" + std::to_string(di) + "/s" + Hex(seed);
+  for (const harness::EffectSetting& e : extra) {
+    out += "/" + e.name + "=";
+    for (size_t k = 0; k < e.values.size(); ++k) out += (k ? "," : "") + Hex(std::bit_cast<uint64_t>(e.values[k]));
+    for (size_t k = 0; k < e.joints.size(); ++k) out += (k ? "+" : ":") + e.joints[k];
+  }
+  return out;
+}
+
+KickCondition SimCondition(const DiscrepancyPlan& plan, size_t di, const std::string& name,
+                           const harness::EffectList& extra, uint64_t seed) {
+  const MeasuredDataset& d = plan.datasets.at(di);
+  const auto it = std::find_if(d.suite.conditions.begin(), d.suite.conditions.end(),
+                               [&](const SuiteCondition& c) { return c.condition.name == name; });
+  if (it == d.suite.conditions.end()) {
+    throw std::invalid_argument("measured-data plan " + plan.path + ": dataset '" + d.name + "' has no condition '" +
+                                name + "'");
+  }
+  KickCondition c = WithExtraEffects(it->condition, Combine(plan.model_effects, extra), "candidate overlay");
+  if (c.mirror_of.empty() && c.seeds_of.empty()) c.seeds_of = c.name;
+  c.name = SimConditionName(di, name, extra, seed);
+  return c;
+}
+
+// SimConditionName read back: the dataset, the condition, the extra effects and the seed.
+struct SimConditionKey {
+  size_t dataset = 0;
+  std::string condition;
+  harness::EffectList extra;
+  uint64_t seed = 0;
+};
+SimConditionKey ParseSimConditionName(const std::string& text) {
+  const auto bad = [&](const std::string& why) {
+    return std::invalid_argument("discrepancy workflow: simulated condition '" + text + "': " + why);
+  };
+  const auto hex = [&](const std::string& v) {
+    size_t used = 0;
+    const unsigned long long x = v.empty() ? 0 : std::stoull(v, &used, 16);
+    if (v.empty() || used != v.size()) throw bad("expected hex digits, got '" + v + "'");
+    return static_cast<uint64_t>(x);
+  };
+  const auto split = [](const std::string& v, char sep) {
+    std::vector<std::string> parts;
+    size_t start = 0;
+    for (size_t i = 0; i <= v.size(); ++i) {
+      if (i == v.size() || v[i] == sep) parts.push_back(v.substr(start, i - start)), start = i + 1;
+    }
+    return parts;
+  };
+  SimConditionKey key;
+  const size_t at = text.rfind('@');
+  if (at == std::string::npos) throw bad("expected name@d<dataset>/s<seed>");
+  key.condition = text.substr(0, at);
+  const std::vector<std::string> parts = split(text.substr(at + 1), '/');
+  if (parts.size() < 2 || parts[0].size() < 2 || parts[0][0] != 'd' || parts[1].size() < 2 || parts[1][0] != 's') {
+    throw bad("expected name@d<dataset>/s<seed>");
+  }
+  key.dataset = static_cast<size_t>(std::stoul(parts[0].substr(1)));
+  key.seed = hex(parts[1].substr(1));
+  for (size_t i = 2; i < parts.size(); ++i) {
+    const size_t eq = parts[i].find('=');
+    if (eq == std::string::npos) throw bad("expected effect=values, got '" + parts[i] + "'");
+    harness::EffectSetting e;
+    e.name = parts[i].substr(0, eq);
+    std::string values = parts[i].substr(eq + 1);
+    const size_t colon = values.find(':');
+    if (colon != std::string::npos) {
+      e.joints = split(values.substr(colon + 1), '+');
+      values.resize(colon);
+    }
+    for (const std::string& v : split(values, ',')) e.values.push_back(std::bit_cast<double>(hex(v)));
+    key.extra.push_back(std::move(e));
+  }
+  return key;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -222,7 +313,7 @@ DatasetComparison Workflow::Compare(size_t di, const harness::EffectList& extra,
     case DataKind::kKicks:
     case DataKind::kAggregates: {
       for (const std::string& name : d.conditions) {
-        const KickCondition cond = WithExtraEffects(Condition(d, name), Combine(plan_.model_effects, extra), "candidate overlay");
+        const KickCondition cond = SimCondition(plan_, di, name, extra, seed);
         const std::vector<harness::TrialOutcome> sim = RunCondition(model_, setup_, cond, kicks, seed, executor_);
         kicks_ += kicks;
         std::vector<Eigen::Vector2d> rest;
@@ -965,6 +1056,29 @@ DiscrepancyResult RunDiscrepancy(const robot_model::RobotModel& model, const Dis
   DiscrepancyResult r;
   Workflow(model, plan, executor, progress, &r).Run();
   return r;
+}
+
+std::unique_ptr<TrialSource> DiscrepancyTrialSource(const DiscrepancyPlan& plan, const robot_model::RobotModel& model,
+                                                    const std::string& robot_sidecar) {
+  nlohmann::json datasets = nlohmann::json::array();
+  for (const MeasuredDataset& d : plan.datasets) {
+    nlohmann::json j = {{"name", d.name}, {"file_hash", ContentHash(ReadFileOrThrow(d.file, "dataset " + d.name))}};
+    if (d.kind == DataKind::kKicks || d.kind == DataKind::kAggregates) j["suite"] = SuiteManifest(d.suite, robot_sidecar);
+    datasets.push_back(std::move(j));
+  }
+  const nlohmann::json fingerprint = {
+      {"plan_hash", ContentHash(ReadFileOrThrow(plan.path, "measured-data plan"))},
+      {"model_effects", EffectsJson(plan.model_effects)},
+      {"datasets", datasets},
+      {"binary", ConditionsManifest({}, robot_sidecar)}};
+  return ConditionTrialSource(model, fingerprint.dump(), [plan](const std::string& name) {
+    const SimConditionKey key = ParseSimConditionName(name);
+    if (key.dataset >= plan.datasets.size()) {
+      throw std::invalid_argument("discrepancy workflow: simulated condition '" + name + "' names dataset " +
+                                  std::to_string(key.dataset) + " of " + std::to_string(plan.datasets.size()));
+    }
+    return NamedCondition{SimCondition(plan, key.dataset, key.condition, key.extra, key.seed), key.seed};
+  });
 }
 
 }  // namespace kickbench::engine

@@ -45,6 +45,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/executor.h"
+#include "engine/trial_source.h"
 #include "engine/measured_data.h"
 #include "engine/suite.h"
 #include "harness/effects.h"
@@ -160,6 +161,12 @@ using DiscrepancyProgress = std::function<void(const std::string&)>;
 
 DiscrepancyResult RunDiscrepancy(const robot_model::RobotModel& model, const DiscrepancyPlan& plan,
                                  const Executor& executor, const DiscrepancyProgress& progress = {});
+
+// The workflow's simulated kicks for a remote MPI rank (engine/trial_source.h): each kick
+// condition it simulates is named by its dataset, condition, extra effects and seed, and
+// rebuilt from `plan` by that name. The joint-log and ball-track replays run on rank 0.
+std::unique_ptr<TrialSource> DiscrepancyTrialSource(const DiscrepancyPlan& plan, const robot_model::RobotModel& model,
+                                                    const std::string& robot_sidecar);
 
 // The overlay as TOML (with the intervals and the evidence as comments).
 std::string DiscrepancyOverlayToml(const DiscrepancyResult& r);

@@ -29,16 +29,16 @@ std::string ReadFile(const fs::path& path) { return ReadFileOrThrow(path.string(
 
 }  // namespace
 
-nlohmann::json SuiteManifest(const Suite& suite, const std::string& robot_sidecar) {
+nlohmann::json ConditionsManifest(const std::vector<const KickCondition*>& conditions, const std::string& robot_sidecar) {
   std::string data;  // every data file's name and bytes, in order
   std::vector<fs::path> dirs = {fs::path(robot_sidecar).parent_path(), kickstack::DefaultKeyframeKickPath().parent_path()};
   std::vector<fs::path> variant_files;
-  for (const SuiteCondition& c : suite.conditions) {
-    if (!c.condition.robot_sidecar.empty()) dirs.push_back(fs::path(c.condition.robot_sidecar).parent_path());
-    if (!c.condition.keyframe_file.empty()) variant_files.push_back(c.condition.keyframe_file);
-    if (!c.condition.demonstration_file.empty()) variant_files.push_back(c.condition.demonstration_file);
-    if (!c.condition.motor_model_file.empty()) variant_files.push_back(c.condition.motor_model_file);
-    if (!c.condition.effects_file.empty()) variant_files.push_back(c.condition.effects_file);
+  for (const KickCondition* c : conditions) {
+    if (!c->robot_sidecar.empty()) dirs.push_back(fs::path(c->robot_sidecar).parent_path());
+    if (!c->keyframe_file.empty()) variant_files.push_back(c->keyframe_file);
+    if (!c->demonstration_file.empty()) variant_files.push_back(c->demonstration_file);
+    if (!c->motor_model_file.empty()) variant_files.push_back(c->motor_model_file);
+    if (!c->effects_file.empty()) variant_files.push_back(c->effects_file);
   }
   std::sort(dirs.begin() + 2, dirs.end());
   dirs.erase(std::unique(dirs.begin() + 2, dirs.end()), dirs.end());
@@ -53,15 +53,22 @@ nlohmann::json SuiteManifest(const Suite& suite, const std::string& robot_sideca
   for (const fs::path& f : variant_files) data += f.string() + '\0' + ReadFile(f);
   // The plant-effect overlays, by condition (their files' bytes are in data_hash too).
   nlohmann::json effects = nlohmann::json::object();
-  for (const SuiteCondition& c : suite.conditions) {
-    if (c.condition.effects_file.empty()) continue;
-    effects[c.condition.name] = {{"file", c.condition.effects_file}, {"effects", EffectsJson(c.condition.effects)}};
+  for (const KickCondition* c : conditions) {
+    if (c->effects_file.empty()) continue;
+    effects[c->name] = {{"file", c->effects_file}, {"effects", EffectsJson(c->effects)}};
   }
-  nlohmann::json manifest = {{"suite_hash", suite.hash},
-                             {"binary_hash", ContentHash(ReadFile("/proc/self/exe"))},
+  nlohmann::json manifest = {{"binary_hash", ContentHash(ReadFile("/proc/self/exe"))},
                              {"data_hash", ContentHash(data)},
                              {"robot", robot_sidecar}};
   if (!effects.empty()) manifest["effects"] = effects;
+  return manifest;
+}
+
+nlohmann::json SuiteManifest(const Suite& suite, const std::string& robot_sidecar) {
+  std::vector<const KickCondition*> conditions;
+  for (const SuiteCondition& c : suite.conditions) conditions.push_back(&c.condition);
+  nlohmann::json manifest = ConditionsManifest(conditions, robot_sidecar);
+  manifest["suite_hash"] = suite.hash;
   return manifest;
 }
 
@@ -122,6 +129,20 @@ class SuiteTrials : public TrialSource {
 std::unique_ptr<TrialSource> SuiteTrialSource(const Suite& suite, const robot_model::RobotModel& model,
                                               const std::string& robot_sidecar) {
   return std::make_unique<SuiteTrials>(suite, model, robot_sidecar);
+}
+
+std::unique_ptr<TrialSource> SuiteTrialSource(const Suite& suite, const robot_model::RobotModel& model,
+                                              const std::string& robot_sidecar, const harness::EffectList& extra,
+                                              const std::string& extra_source, uint64_t seed) {
+  const nlohmann::json fingerprint = {{"manifest", SuiteManifest(suite, robot_sidecar)},
+                                      {"extra_effects", EffectsJson(extra)},
+                                      {"seed", seed}};
+  return ConditionTrialSource(model, fingerprint.dump(), [suite, extra, extra_source, seed](const std::string& name) {
+    for (const SuiteCondition& sc : suite.conditions) {
+      if (sc.condition.name == name) return NamedCondition{WithExtraEffects(sc.condition, extra, extra_source), seed};
+    }
+    throw std::invalid_argument("suite " + suite.path + ": expected a condition of the suite, got '" + name + "'");
+  });
 }
 
 fs::path DisplacedResultsPath(const fs::path& out) {

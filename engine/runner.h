@@ -67,6 +67,9 @@ bool RestoreDisplacedResults(const std::filesystem::path& out);
 // The manifest of a run: what the results depend on besides the suite (this binary and the
 // data files read at run time: the robot description, the key-frame kick).
 nlohmann::json SuiteManifest(const Suite& suite, const std::string& robot_sidecar);
+// The same for conditions a command builds itself (no suite): the binary, the data files the
+// conditions read, their effects (an MPI job's fingerprint, engine/trial_source.h).
+nlohmann::json ConditionsManifest(const std::vector<const KickCondition*>& conditions, const std::string& robot_sidecar);
 
 // The robots and kick setups of a suite's conditions, loaded once: the run's model (its
 // mirror-symmetric copy when the suite asks for one) and the robots of conditions with their
@@ -92,6 +95,12 @@ class SuiteSetups {
 // suite's seed), for a remote MPI rank; the fingerprint is SuiteManifest's.
 std::unique_ptr<TrialSource> SuiteTrialSource(const Suite& suite, const robot_model::RobotModel& model,
                                               const std::string& robot_sidecar);
+// The trials of `suite`'s conditions on `model` itself with `extra` effects after their own
+// (WithExtraEffects), trial seeds from `seed`: what `replay kicks` (the suite's seed) and
+// `synth kicks` (its --seed) run.
+std::unique_ptr<TrialSource> SuiteTrialSource(const Suite& suite, const robot_model::RobotModel& model,
+                                              const std::string& robot_sidecar, const harness::EffectList& extra,
+                                              const std::string& extra_source, uint64_t seed);
 
 // Runs (or resumes) `suite` on `model` (its mirror-symmetric copy when the suite asks for
 // one; conditions with their own robot load it) with `executor`. Throws std::invalid_argument for

@@ -4,9 +4,11 @@
 // (the executor checks the fingerprint of the inputs once and each trial's seed).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
+#include "engine/condition.h"
 #include "harness/trial.h"
 #include "robot_model/robot_model.h"
 
@@ -32,5 +34,20 @@ class TrialSource {
   // Thread-safe after Prepare.
   virtual TrialRecipe Trial(const std::string& condition, int index) const = 0;
 };
+
+// A condition as a command builds it, found again by the name rank 0 sends
+// (harness::TrialSpec::condition, which is condition.name).
+struct NamedCondition {
+  KickCondition condition;
+  uint64_t suite_seed = 0;  // what its trial seeds derive from
+};
+
+// The trials of conditions a command builds itself rather than reads from a suite (`kick`,
+// `replay kicks`, `synth kicks`, the discrepancy workflow's simulations): `resolve` rebuilds
+// the condition a name stands for from the command's inputs (called once per name, under a
+// lock; std::invalid_argument for a name it does not know). Trials run on `model`;
+// `fingerprint` is what TrialSource::Fingerprint returns.
+std::unique_ptr<TrialSource> ConditionTrialSource(robot_model::RobotModel model, std::string fingerprint,
+                                                  std::function<NamedCondition(const std::string&)> resolve);
 
 }  // namespace kickbench::engine

@@ -247,6 +247,7 @@ class LeadExecutor : public Executor {
   void Assign(Link* link);
 
   std::unique_ptr<State> state_;
+  mutable std::mutex run_mutex_;
   const int threads_;
   const double timeout_s_;
   const std::string fingerprint_;
@@ -259,6 +260,9 @@ std::vector<harness::TrialOutcome> LeadExecutor::Run(const robot_model::RobotMod
                                                      const Progress& progress) const {
   std::vector<harness::TrialOutcome> outcomes(specs.size());
   if (specs.empty()) return outcomes;
+  // One job at a time: callers on several threads (the discrepancy workflow's parallel fits)
+  // take turns; each job's trials still spread over every rank.
+  const std::lock_guard<std::mutex> one_job(run_mutex_);
   State& s = *state_;
   std::unique_lock<std::mutex> lock(s.mutex);
   for (const Worker& w : s.workers) {

@@ -165,6 +165,39 @@ TEST_F(MpiCliTest, GateUnderMpiDecidesAsOneProcess) {
   EXPECT_EQ(j1["verdict"], j2["verdict"]);
 }
 
+// The other commands that run kicks: `kick`, `synth kicks` and `replay kicks` under two ranks
+// write what one process writes (the discrepancy workflow's kicks: tests/engine/discrepancy_test.cc
+// checks that a remote rank rebuilds each of them).
+TEST_F(MpiCliTest, KickSynthAndReplayUnderMpiWriteTheBytesOfOneProcess) {
+  const std::string suite = Write("three.toml", "[suite]\nname = \"three\"\ntrials = 3\nseed = 5\n[[conditions]]\n"
+                                                "name = \"kf\"\nkick = \"keyframe\"\nleg = \"right\"\n");
+  const std::string effects = Write("carpet.toml", "[effects.rolling_deceleration]\ndeceleration_m_s2 = 0.6\n");
+  const fs::path k1 = dir_ / "kick1", k2 = dir_ / "kick_mpi";
+  const std::string kick = "kick --kick keyframe --trials 3 --seed 4 --effects '" + effects + "'";
+  ASSERT_EQ(Run(kick + " --threads 2 --out '" + k1.string() + "'").exit_code, 0);
+  const RunResult mk = RunMpi(2, kick + " --mpi --threads 1 --out '" + k2.string() + "'");
+  ASSERT_EQ(mk.exit_code, 0) << mk.err;
+  EXPECT_EQ(ReadAll(k1 / "trials.csv"), ReadAll(k2 / "trials.csv"));
+  EXPECT_EQ(Files(k1), Files(k2));
+
+  const fs::path s1 = dir_ / "synth1.csv", s2 = dir_ / "synth_mpi.csv";
+  const std::string synth = "synth kicks --suite '" + suite + "' --seed 9 --effects '" + effects + "'";
+  ASSERT_EQ(Run(synth + " --threads 2 --out '" + s1.string() + "'").exit_code, 0);
+  const RunResult ms = RunMpi(2, synth + " --mpi --threads 1 --out '" + s2.string() + "'");
+  ASSERT_EQ(ms.exit_code, 0) << ms.err;
+  const std::string data = ReadAll(s1);
+  EXPECT_EQ(data, ReadAll(s2));
+  EXPECT_EQ(std::count(data.begin(), data.end(), '\n'), 4) << data;  // a header and 3 kicks
+
+  const fs::path r1 = dir_ / "replay1", r2 = dir_ / "replay_mpi";
+  const std::string replay = "replay kicks '" + s1.string() + "' --suite '" + suite + "'";
+  ASSERT_EQ(Run(replay + " --threads 2 --out '" + r1.string() + "'").exit_code, 0);
+  const RunResult mr = RunMpi(2, replay + " --mpi --threads 1 --out '" + r2.string() + "'");
+  ASSERT_EQ(mr.exit_code, 0) << mr.err;
+  EXPECT_EQ(ReadAll(r1 / "replay.csv"), ReadAll(r2 / "replay.csv"));
+  EXPECT_FALSE(ReadAll(r1 / "replay.csv").empty());
+}
+
 TEST_F(MpiCliTest, BadInputIsOneLineAndExitTwo) {
   const fs::path out = dir_ / "out";
   const std::string bad = Write("bad.toml", "[suite]\nname = \"x\"\ntrials = -3\nseed = 1\n");
