@@ -33,6 +33,8 @@
 #include "apps/command.h"
 #include "apps/output.h"
 #include "engine/motor_study.h"
+#include "engine/mpi/mpi_executor.h"
+#include "engine/runner.h"
 
 namespace kickbench::apps {
 namespace {
@@ -45,17 +47,17 @@ struct MotorFitOptions {
 
 struct MotorRecordOptions {
   engine::MotorRecordOptions study;
-  bool json = false;
+  bool json = false, mpi = false;
 };
 
 struct MotorDelayOptions {
   engine::MotorDelayOptions study;
-  bool json = false;
+  bool json = false, mpi = false;
 };
 
 struct MotorEvaluateOptions {
   engine::MotorEvaluateOptions study;
-  bool json = false;
+  bool json = false, mpi = false;
 };
 
 // Options shared by the three simulation commands.
@@ -90,22 +92,48 @@ int RunMotorFit(const MotorFitOptions& o) {
   return Print(engine::RunMotorFit(plan), o.json);
 }
 
+// A study on the simulated robot: `run(tasks, lead)` plans it (every input error first), warns
+// of a Debug build and runs it with its simulations on `tasks` (null: this process), writing
+// only when `lead`. With --mpi every rank runs it, the simulations shared among the ranks
+// (engine/mpi/mpi_executor.h: RunEverywhere); rank 0 writes and prints.
+int RunSimulationStudy(bool mpi, bool json, const engine::SimulatedRobotOptions& sim,
+                       const std::function<engine::MotorStudyReport(const harness::TaskMap* tasks, bool lead)>& run) {
+  if (!mpi) return Print(run(nullptr, true), json);
+  const auto fingerprint = [&] {
+    const std::string effects = sim.effects_file.empty() ? "" : ReadFileOrThrow(sim.effects_file, "option --effects:");
+    return engine::ConditionsManifest({}, RobotSidecarPath(sim.robot_sidecar)).dump() + ContentHash(effects);
+  };
+  return engine::RunEverywhere({}, fingerprint, [&](const harness::TaskMap& tasks, bool lead) {
+    const engine::MotorStudyReport report = run(&tasks, lead);
+    return lead ? Print(report, json) : 0;
+  });
+}
+
 int RunMotorRecord(const MotorRecordOptions& o) {
-  const engine::MotorRecordPlan plan = engine::PlanMotorRecord(WithRobotSidecar(o.study));
-  WarnIfNotRelease();
-  return Print(engine::RunMotorRecord(plan), o.json);
+  return RunSimulationStudy(o.mpi, o.json, o.study.sim, [&](const harness::TaskMap* tasks, bool lead) {
+    engine::MotorRecordPlan plan = engine::PlanMotorRecord(WithRobotSidecar(o.study));
+    plan.recording.tasks = tasks;
+    if (lead) WarnIfNotRelease();
+    return engine::RunMotorRecord(plan, lead);
+  });
 }
 
 int RunMotorDelay(const MotorDelayOptions& o) {
-  const engine::MotorDelayPlan plan = engine::PlanMotorDelay(WithRobotSidecar(o.study));
-  WarnIfNotRelease();
-  return Print(engine::RunMotorDelay(plan, o.json ? nullptr : &std::cout), o.json);
+  return RunSimulationStudy(o.mpi, o.json, o.study.sim, [&](const harness::TaskMap* tasks, bool lead) {
+    engine::MotorDelayPlan plan = engine::PlanMotorDelay(WithRobotSidecar(o.study));
+    plan.experiment.tasks = tasks;
+    if (lead) WarnIfNotRelease();
+    return engine::RunMotorDelay(plan, lead && !o.json ? &std::cout : nullptr, lead);
+  });
 }
 
 int RunMotorEvaluate(const MotorEvaluateOptions& o) {
-  const engine::MotorEvaluatePlan plan = engine::PlanMotorEvaluate(WithRobotSidecar(o.study));
-  WarnIfNotRelease();
-  return Print(engine::RunMotorEvaluate(plan, o.json ? nullptr : &std::cout), o.json);
+  return RunSimulationStudy(o.mpi, o.json, o.study.sim, [&](const harness::TaskMap* tasks, bool lead) {
+    engine::MotorEvaluatePlan plan = engine::PlanMotorEvaluate(WithRobotSidecar(o.study));
+    plan.evaluation.tasks = tasks;
+    if (lead) WarnIfNotRelease();
+    return engine::RunMotorEvaluate(plan, lead && !o.json ? &std::cout : nullptr, lead);
+  });
 }
 
 }  // namespace
@@ -157,6 +185,8 @@ void RegisterMotorCommand(CLI::App& app, CommandRegistry& registry) {
   record->add_option("--motors", record_options->study.motors,
                      "comma-separated leg motors (default: all 11)");
   record->add_flag("--json", record_options->json, "print a JSON summary instead of the text");
+  record->add_flag("--mpi", record_options->mpi, "share the simulations among the ranks of an MPI job (mpirun/srun; every "
+                                       "rank with the same options); rank 0 writes (docs/mpi.md)");
   AddSimulatedRobotOptions(record, &record_options->study.sim);
   registry.Add(record, [record_options] { return RunMotorRecord(*record_options); });
 
@@ -172,6 +202,8 @@ void RegisterMotorCommand(CLI::App& app, CommandRegistry& registry) {
   delay->add_option("--encoder-noise-deg", delay_options->study.encoder_noise_deg,
                     "encoder noise sd in deg instead of the robot description's (sensitivity runs)");
   delay->add_flag("--json", delay_options->json, "print the JSON summary instead of the tables");
+  delay->add_flag("--mpi", delay_options->mpi, "share the simulations among the ranks of an MPI job (mpirun/srun; every "
+                                       "rank with the same options); rank 0 writes (docs/mpi.md)");
   AddSimulatedRobotOptions(delay, &delay_options->study.sim);
   registry.Add(delay, [delay_options] { return RunMotorDelay(*delay_options); });
 
@@ -195,6 +227,8 @@ void RegisterMotorCommand(CLI::App& app, CommandRegistry& registry) {
   evaluate->add_option("--walk-figure-joint", evaluate_options->study.walk_figure_joint, "joint of Fig. 2b")
       ->capture_default_str();
   evaluate->add_flag("--json", evaluate_options->json, "print the JSON document instead of the tables");
+  evaluate->add_flag("--mpi", evaluate_options->mpi, "share the simulations among the ranks of an MPI job (mpirun/srun; every "
+                                       "rank with the same options); rank 0 writes (docs/mpi.md)");
   AddSimulatedRobotOptions(evaluate, &evaluate_options->study.sim);
   registry.Add(evaluate, [evaluate_options] { return RunMotorEvaluate(*evaluate_options); });
 }

@@ -363,7 +363,7 @@ MotorRecordPlan PlanMotorRecord(const MotorRecordOptions& o) {
   return plan;
 }
 
-MotorStudyReport RunMotorRecord(const MotorRecordPlan& plan) {
+MotorStudyReport RunMotorRecord(const MotorRecordPlan& plan, bool write) {
   const MotorRecordOptions& o = plan.options;
   const hn::StepRecordingOptions& options = plan.recording;
   const rm::RobotModel model = rm::LoadRobotModel(o.sim.robot_sidecar);
@@ -372,6 +372,7 @@ MotorStudyReport RunMotorRecord(const MotorRecordPlan& plan) {
   const std::vector<rm::StepResponse> steps =
       hn::RecordStepResponses(model, robot, options, ParseNames(o.motors));
   const double wall_s = SecondsSince(start);
+  if (!write) return {};
 
   json context = SimContext("kickbench motor record", o.seed, o.sim);
   context["robot_variant"] = o.robot_variant;
@@ -434,13 +435,14 @@ MotorDelayPlan PlanMotorDelay(const MotorDelayOptions& o) {
   return plan;
 }
 
-MotorStudyReport RunMotorDelay(const MotorDelayPlan& plan, std::ostream* log) {
+MotorStudyReport RunMotorDelay(const MotorDelayPlan& plan, std::ostream* log, bool write) {
   const MotorDelayOptions& o = plan.options;
   const hn::DelayExperimentOptions& options = plan.experiment;
   const rm::RobotModel model = rm::LoadRobotModel(o.sim.robot_sidecar);
   const auto start = std::chrono::steady_clock::now();
   const hn::DelayExperimentResult result = hn::RunDelayExperiment(model, options);
   const double wall_s = SecondsSince(start);
+  if (!write) return {};
   const std::filesystem::path out(o.out);
   const double dt_ms = 1e3 * result.period_s;
   const double noise_deg =
@@ -651,7 +653,7 @@ MotorEvaluatePlan PlanMotorEvaluate(const MotorEvaluateOptions& o) {
   return plan;
 }
 
-MotorStudyReport RunMotorEvaluate(const MotorEvaluatePlan& plan, std::ostream* log) {
+MotorStudyReport RunMotorEvaluate(const MotorEvaluatePlan& plan, std::ostream* log, bool write) {
   const MotorEvaluateOptions& o = plan.options;
   const hn::MotorEvaluationOptions& options = plan.evaluation;
   const int figure_joint = plan.figure_joint;
@@ -660,6 +662,7 @@ MotorStudyReport RunMotorEvaluate(const MotorEvaluatePlan& plan, std::ostream* l
   const auto start = std::chrono::steady_clock::now();
   const hn::MotorEvaluationResult result = hn::RunMotorEvaluation(model, options);
   const double wall_s = SecondsSince(start);
+  if (!write) return {};
   const std::filesystem::path out(o.out);
   const int d = result.shift_samples;
 

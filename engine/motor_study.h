@@ -91,7 +91,10 @@ struct MotorRecordPlan {
 };
 
 MotorRecordPlan PlanMotorRecord(const MotorRecordOptions& o);
-MotorStudyReport RunMotorRecord(const MotorRecordPlan& plan);
+// `write` false (an MPI rank but rank 0, engine/mpi/mpi_executor.h: RunEverywhere): the
+// experiment runs (its tasks on the plan's harness options' `tasks`), nothing is written and
+// the report is empty. The same for the other simulation studies.
+MotorStudyReport RunMotorRecord(const MotorRecordPlan& plan, bool write = true);
 
 // motor delay: the response delay experiment of the paper's Fig. 1. Writes into `out`:
 // delay_histogram.csv, delay_trials.csv, delay_40ms_responders.csv, delay.md, the two Fig. 1
@@ -113,7 +116,7 @@ struct MotorDelayPlan {
 
 MotorDelayPlan PlanMotorDelay(const MotorDelayOptions& o);
 // `log` (nullptr: quiet) gets one line per figure as it is written.
-MotorStudyReport RunMotorDelay(const MotorDelayPlan& plan, std::ostream* log);
+MotorStudyReport RunMotorDelay(const MotorDelayPlan& plan, std::ostream* log, bool write = true);
 
 // motor evaluate: the paper's Tables 1 and 2 and Fig. 2. Writes into `out`: steps.csv,
 // pt2_fitted.toml, table1.md, table2.md, fit.md, schemes.md, the Fig. 2a / 2b figures,
@@ -140,6 +143,6 @@ struct MotorEvaluatePlan {
 
 MotorEvaluatePlan PlanMotorEvaluate(const MotorEvaluateOptions& o);
 // `log` (nullptr: quiet) gets one line per figure as it is written.
-MotorStudyReport RunMotorEvaluate(const MotorEvaluatePlan& plan, std::ostream* log);
+MotorStudyReport RunMotorEvaluate(const MotorEvaluatePlan& plan, std::ostream* log, bool write = true);
 
 }  // namespace kickbench::engine

@@ -40,6 +40,37 @@ void ForEach(int n, bool parallel, const Body& body) {
   }
 }
 
+// The experiment's simulations as tasks of `tasks` (or of a local map), results as bytes.
+std::vector<std::string> RunTasks(const TaskMap* tasks, bool parallel, int n,
+                                  const std::function<std::string(int)>& task) {
+  return tasks ? tasks->Map(n, task) : LocalTaskMap(parallel).Map(n, task);
+}
+
+void PutResponses(const std::vector<rm::StepResponse>& responses, TaskBytesWriter* out) {
+  out->Put<uint64_t>(responses.size());
+  for (const rm::StepResponse& r : responses) {
+    out->PutString(r.joint);
+    out->Put<int>(r.step_id);
+    out->Put<int>(r.first_line);
+    out->PutDoubles(r.t_s);
+    out->PutDoubles(r.command_rad);
+    out->PutDoubles(r.measured_rad);
+  }
+}
+
+std::vector<rm::StepResponse> GetResponses(TaskBytesReader* in) {
+  std::vector<rm::StepResponse> responses(in->Get<uint64_t>());
+  for (rm::StepResponse& r : responses) {
+    r.joint = in->GetString();
+    r.step_id = in->Get<int>();
+    r.first_line = in->Get<int>();
+    r.t_s = in->GetDoubles();
+    r.command_rad = in->GetDoubles();
+    r.measured_rad = in->GetDoubles();
+  }
+  return responses;
+}
+
 int MotorIndex(std::string_view name) {
   for (int m = 0; m < kNumLegMotors; ++m) {
     if (kLegMotorNames[m] == name) return m;
@@ -242,8 +273,7 @@ std::vector<rm::StepResponse> RecordStepResponses(const rm::RobotModel& model,
   const Eigen::VectorXd q_rest = sim_model.EnforceCoupling(sim_model.Pose(options.rig.pose));
   const double dt = sim_model.actuation().control_period;
 
-  std::vector<std::vector<rm::StepResponse>> per_motor(motor_list.size());
-  ForEach(static_cast<int>(motor_list.size()), options.parallel, [&](int i) {
+  const auto record_motor = [&](int i) {
     const int motor = motor_list[i];
     const std::vector<int> joints = MotorJoints(sim_model, motor);
     const int j = joints.front();
@@ -251,7 +281,7 @@ std::vector<rm::StepResponse> RecordStepResponses(const rm::RobotModel& model,
     auto world = MakeSuspendedWorld(
         sim_model, robot, options.rig, q_rest,
         DeriveSeed(DeriveSeed(options.seed, "steps"), static_cast<uint64_t>(robot.index * 64 + motor)));
-    std::vector<rm::StepResponse>& out = per_motor[i];
+    std::vector<rm::StepResponse> out;
     int step_id = 0;
     const double margin = options.limit_margin_deg * kRadPerDeg;
     auto record = [&](double target) {
@@ -283,10 +313,15 @@ std::vector<rm::StepResponse> RecordStepResponses(const rm::RobotModel& model,
         record(q_rest[j]);  // and back
       }
     }
-  });
+    TaskBytesWriter bytes;
+    PutResponses(out, &bytes);
+    return bytes.Take();
+  };
   std::vector<rm::StepResponse> all;
-  for (auto& v : per_motor) {
-    for (auto& r : v) all.push_back(std::move(r));
+  for (const std::string& bytes :
+       RunTasks(options.tasks, options.parallel, static_cast<int>(motor_list.size()), record_motor)) {
+    TaskBytesReader in(bytes);
+    for (rm::StepResponse& r : GetResponses(&in)) all.push_back(std::move(r));
   }
   return all;
 }
@@ -358,7 +393,12 @@ DelayExperimentResult RunDelayExperiment(const rm::RobotModel& model,
                           static_cast<uint64_t>(robot * 64 + motor)));
   };
   // One world running the trials of `motors` (all at once in each trial).
+  // Returns them as bytes: each trial's (trial, motor) slot, delay, move and first change.
   auto run = [&](int robot, const std::vector<int>& motors, uint64_t world_seed) {
+    std::vector<DelayTrial> trials(static_cast<size_t>(num_trials) * motors.size());
+    auto mine = [&](int trial, int motor_in_list) -> DelayTrial& {
+      return trials[static_cast<size_t>(trial) * motors.size() + motor_in_list];
+    };
     auto world = MakeSuspendedWorld(sim_model, result.robots[robot], options.rig, q_rest, world_seed);
     std::vector<Rng> rngs;
     std::vector<int> joint(motors.size());
@@ -374,7 +414,7 @@ DelayExperimentResult RunDelayExperiment(const rm::RobotModel& model,
         double move = rngs[i].Uniform() < 0.5 ? -size : size;
         if (std::abs(command[j] + move - q_rest[j]) > options.max_excursion_deg * kRadPerDeg) move = -move;
         command[j] += move;
-        DelayTrial& t = slot(robot, trial, motors[i]);
+        DelayTrial& t = mine(trial, static_cast<int>(i));
         t.robot = robot;
         t.motor = motors[i];
         t.trial = trial;
@@ -387,7 +427,7 @@ DelayExperimentResult RunDelayExperiment(const rm::RobotModel& model,
         const SensorReading r = world->ReadSensors();
         if (k <= options.watch_cycles) {
           for (size_t i = 0; i < motors.size(); ++i) {
-            DelayTrial& t = slot(robot, trial, motors[i]);
+            DelayTrial& t = mine(trial, static_cast<int>(i));
             const int j = joint[i];
             if (t.delay_cycles < 0 && r.joint_angles[j] != r0.joint_angles[j]) {
               t.delay_cycles = k;
@@ -398,19 +438,45 @@ DelayExperimentResult RunDelayExperiment(const rm::RobotModel& model,
         world->StepControlCycle(command);
       }
     }
+    TaskBytesWriter out;
+    for (const DelayTrial& t : trials) {
+      out.Put<int>(t.trial);
+      out.Put<int>(t.motor);
+      out.Put<int>(t.delay_cycles);
+      out.Put<double>(t.move_rad);
+      out.Put<double>(t.first_change_rad);
+    }
+    return out.Take();
+  };
+  // Each world's trials into their slots of the result.
+  const auto place = [&](int robot, const std::string& bytes) {
+    TaskBytesReader in(bytes);
+    while (!in.AtEnd()) {
+      const int trial = in.Get<int>(), motor = in.Get<int>();
+      DelayTrial& t = slot(robot, trial, motor);
+      t.robot = robot;
+      t.trial = trial;
+      t.motor = motor;
+      t.delay_cycles = in.Get<int>();
+      t.move_rad = in.Get<double>();
+      t.first_change_rad = in.Get<double>();
+    }
   };
   const uint64_t world_seeds = DeriveSeed(options.seed, "delay-world");
   if (options.simultaneous) {
     std::vector<int> all(kNumLegMotors);
     for (int m = 0; m < kNumLegMotors; ++m) all[m] = m;
-    ForEach(options.num_robots, options.parallel, [&](int robot) {
-      run(robot, all, DeriveSeed(world_seeds, static_cast<uint64_t>(robot)));
+    const std::vector<std::string> worlds = RunTasks(options.tasks, options.parallel, options.num_robots, [&](int robot) {
+      return run(robot, all, DeriveSeed(world_seeds, static_cast<uint64_t>(robot)));
     });
+    for (int robot = 0; robot < options.num_robots; ++robot) place(robot, worlds[robot]);
   } else {
-    ForEach(options.num_robots * kNumLegMotors, options.parallel, [&](int task) {
-      const int robot = task / kNumLegMotors, motor = task % kNumLegMotors;
-      run(robot, {motor}, DeriveSeed(world_seeds, static_cast<uint64_t>(1000 + robot * 64 + motor)));
-    });
+    const std::vector<std::string> worlds =
+        RunTasks(options.tasks, options.parallel, options.num_robots * kNumLegMotors, [&](int task) {
+          const int robot = task / kNumLegMotors, motor = task % kNumLegMotors;
+          return run(robot, {motor}, DeriveSeed(world_seeds, static_cast<uint64_t>(1000 + robot * 64 + motor)));
+        });
+    for (int task = 0; task < options.num_robots * kNumLegMotors; ++task) place(task / kNumLegMotors, worlds[task]);
   }
   return result;
 }
@@ -567,6 +633,7 @@ MotorEvaluationResult RunMotorEvaluation(const rm::RobotModel& model,
   auto start = std::chrono::steady_clock::now();
   StepRecordingOptions steps = options.steps;
   steps.parallel = options.parallel;
+  steps.tasks = options.tasks;
   result.steps = RecordStepResponses(model, fit_robot, steps);
   result.record_time_s = Seconds(start);
 
@@ -578,15 +645,23 @@ MotorEvaluationResult RunMotorEvaluation(const rm::RobotModel& model,
   robots.insert(robots.end(), options.other_robots.begin(), options.other_robots.end());
   result.robots.resize(robots.size());
   std::vector<RobotVariant> variants(robots.size());
-  ForEach(static_cast<int>(robots.size()), options.parallel, [&](int i) {
+  for (size_t i = 0; i < robots.size(); ++i) {
     variants[i] = MakeRobotVariant(model, robots[i], options.family);
-    RobotEvaluation& ev = result.robots[i];
-    ev.robot = robots[i];
-    ev.worn_motors = variants[i].worn_motors;
-    ev.recordings = RecordMotion(model, variants[i], commands, options.steps.rig,
-                                 DeriveSeed(DeriveSeed(options.seed, "walk"),
-                                            static_cast<uint64_t>(robots[i])));
-  });
+    result.robots[i].robot = robots[i];
+    result.robots[i].worn_motors = variants[i].worn_motors;
+  }
+  const std::vector<std::string> walks =
+      RunTasks(options.tasks, options.parallel, static_cast<int>(robots.size()), [&](int i) {
+        TaskBytesWriter out;
+        PutResponses(RecordMotion(model, variants[i], commands, options.steps.rig,
+                                  DeriveSeed(DeriveSeed(options.seed, "walk"), static_cast<uint64_t>(robots[i]))),
+                     &out);
+        return out.Take();
+      });
+  for (size_t i = 0; i < robots.size(); ++i) {
+    TaskBytesReader in(walks[i]);
+    result.robots[i].recordings = GetResponses(&in);
+  }
   result.walk_time_s = Seconds(start);
 
   // 3. The fits, one per candidate scheme and joint.

@@ -38,6 +38,7 @@
 
 #include "harness/actuator.h"
 #include "harness/effects.h"
+#include "harness/task_map.h"
 #include "robot_model/motor_identification.h"
 #include "robot_model/pt2_motor_model.h"
 #include "robot_model/robot_model.h"
@@ -106,6 +107,7 @@ struct StepRecordingOptions {
   uint64_t seed = 1;               // the encoder-noise streams
   SuspendedRigOptions rig;
   bool parallel = true;
+  const TaskMap* tasks = nullptr;  // where the motors' recordings run (null: here, `parallel`)
 };
 
 // The step responses of the given motors (names from kLegMotorNames; empty: all 11) on
@@ -143,6 +145,7 @@ struct DelayExperimentOptions {
   RobotFamilyOptions family;
   SuspendedRigOptions rig;
   bool parallel = true;
+  const TaskMap* tasks = nullptr;  // where each world's trials run (null: here, `parallel`)
 };
 
 struct DelayTrial {
@@ -270,6 +273,9 @@ struct MotorEvaluationOptions {
   std::vector<int> other_robots = {1, 2, 3, 4, 5};   // "NAO 1" .. "NAO 5"
   uint64_t seed = 1;                                 // noise of the walking runs
   bool parallel = true;
+  // Where the step recordings and the walking runs go (null: here, `parallel`); the fits run
+  // in this process.
+  const TaskMap* tasks = nullptr;
 };
 
 struct RobotEvaluation {

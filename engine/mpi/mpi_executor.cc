@@ -20,6 +20,8 @@
 #include <unistd.h>
 
 #include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <chrono>
 #include <cmath>
@@ -29,6 +31,7 @@
 #include <cstring>
 #include <deque>
 #include <exception>
+#include <limits>
 #include <list>
 #include <mutex>
 #include <optional>
@@ -37,6 +40,7 @@
 #include <thread>
 #include <vector>
 
+#include "engine/files.h"
 #include "engine/wire.h"
 
 namespace kickbench::engine {
@@ -737,50 +741,165 @@ int WithDeadline(double timeout_s, const char* what, Call call) {
 
 }  // namespace
 
+namespace {
+
+// MPI for one command: started with a deadline (MPI_Init is collective, with no timeout of its
+// own), errors returned rather than fatal, this rank and the job's size.
+struct Session {
+  explicit Session(double fallback_timeout_s) : timeout_s(fallback_timeout_s) {
+    // The timeout before MPI_Init; a bad value is said after it, by rank 0.
+    try {
+      timeout_s = TimeoutSeconds(fallback_timeout_s);
+    } catch (...) {
+      error = std::current_exception();
+    }
+    int provided = 0;
+    if (WithDeadline(timeout_s, "MPI_Init_thread", [&] {
+          return MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);
+        }) != MPI_SUCCESS) {
+      throw std::runtime_error("MPI_Init_thread failed");
+    }
+    MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+    Check(MPI_Comm_rank(MPI_COMM_WORLD, &g_rank), "MPI_Comm_rank");
+    Check(MPI_Comm_size(MPI_COMM_WORLD, &size), "MPI_Comm_size");
+    if (provided < MPI_THREAD_SERIALIZED) AbortJob("the MPI library offers no MPI_THREAD_SERIALIZED");
+  }
+  void Finalize() const { WithDeadline(timeout_s, "MPI_Finalize", [] { return MPI_Finalize(); }); }
+
+  double timeout_s;
+  int size = 1;
+  std::exception_ptr error;  // KICKBENCH_MPI_TIMEOUT_S's: every rank reads the same variable
+};
+
+// Rank 0's one line when the job is ended from outside.
+void SayWhenTerminated(const char* what_stays) {
+  std::snprintf(g_sigterm_message, sizeof g_sigterm_message,
+                "kickbench: the MPI job was ended (SIGTERM: a rank died, or the job was cancelled or ran out of "
+                "time); %s\n",
+                what_stays);
+  struct sigaction action = {};
+  action.sa_handler = OnSigterm;
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+// Waits for `request` (a non-blocking collective) until `deadline`; past it, ends the job.
+void WaitOrAbort(MPI_Request* request, Clock::time_point deadline, const std::string& what) {
+  for (;;) {
+    int done = 0;
+    Check(MPI_Test(request, &done, MPI_STATUS_IGNORE), "MPI_Test");
+    if (done) return;
+    if (Clock::now() > deadline) {
+      AbortJob(what + ": a rank has not joined in time (it died, hangs, or its node is unreachable); ending the job");
+    }
+    std::this_thread::sleep_for(kPollEvery);
+  }
+}
+
+// The task map of RunEverywhere: task i on rank i mod size, every result to every rank.
+class RankTaskMap : public harness::TaskMap {
+ public:
+  RankTaskMap(int size, int threads, double timeout_s) : size_(size), threads_(threads), timeout_s_(timeout_s) {}
+  std::vector<std::string> Map(int n, const std::function<std::string(int)>& task) const override {
+    const Clock::time_point start = Clock::now();
+    std::vector<int> mine;
+    for (int i = g_rank; i < n; i += size_) mine.push_back(i);
+    std::vector<std::string> results(mine.size());
+    std::vector<std::string> errors(mine.size());
+    tbb::task_arena arena(threads_ > 0 ? threads_ : tbb::task_arena::automatic);
+    arena.execute([&] {
+      tbb::parallel_for(size_t{0}, mine.size(), [&](size_t k) {
+        try {
+          results[k] = task(mine[k]);
+        } catch (const std::exception& e) {
+          errors[k] = e.what();
+          if (errors[k].empty()) errors[k] = "a task failed";
+        }
+      });
+    });
+    WireWriter out;
+    for (size_t k = 0; k < mine.size(); ++k) {
+      out.U32(static_cast<uint32_t>(mine[k]));
+      out.U8(errors[k].empty() ? 1 : 0);
+      out.String(errors[k].empty() ? results[k] : errors[k]);
+    }
+    const std::string bytes = out.bytes();
+    if (bytes.size() > static_cast<size_t>(std::numeric_limits<int>::max())) {
+      AbortJob("a rank's task results exceed 2 GB, more than one MPI message carries");
+    }
+    // Twice this rank's own share's time: the others' shares are of the same size.
+    const Clock::time_point deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(2 * (Clock::now() - start) +
+                                                                    std::chrono::duration<double>(timeout_s_));
+    int length = static_cast<int>(bytes.size());
+    std::vector<int> lengths(size_), offsets(size_, 0);
+    MPI_Request request;
+    Check(MPI_Iallgather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, MPI_COMM_WORLD, &request), "MPI_Iallgather");
+    WaitOrAbort(&request, deadline, "gathering the task results");
+    size_t total = 0;
+    for (int r = 0; r < size_; ++r) {
+      offsets[r] = static_cast<int>(total);
+      total += static_cast<size_t>(lengths[r]);
+    }
+    if (total > static_cast<size_t>(std::numeric_limits<int>::max())) AbortJob("the task results exceed 2 GB");
+    std::string all(total, '\0');
+    Check(MPI_Iallgatherv(bytes.data(), length, MPI_BYTE, all.data(), lengths.data(), offsets.data(), MPI_BYTE,
+                          MPI_COMM_WORLD, &request),
+          "MPI_Iallgatherv");
+    WaitOrAbort(&request, deadline, "gathering the task results");
+
+    std::vector<std::string> gathered(n);
+    std::vector<char> have(n, 0);
+    std::string first_error;
+    int first_error_task = n;
+    WireReader in(all, "the gathered task results");
+    for (int r = 0; r < size_; ++r) {
+      for (int i = r; i < n; i += size_) {
+        const uint32_t index = in.U32();
+        const bool ok = in.U8() != 0;
+        std::string text = in.String();
+        if (index >= static_cast<uint32_t>(n) || have[index]) AbortJob("MPI rank " + std::to_string(r) + " returned task " + std::to_string(index));
+        have[index] = 1;
+        if (ok) {
+          gathered[index] = std::move(text);
+        } else if (static_cast<int>(index) < first_error_task) {
+          first_error_task = static_cast<int>(index);
+          first_error = std::move(text);
+        }
+      }
+    }
+    if (!first_error.empty()) throw std::runtime_error(first_error);  // the same on every rank
+    return gathered;
+  }
+
+ private:
+  const int size_;
+  const int threads_;
+  const double timeout_s_;
+};
+
+}  // namespace
+
 int RunDistributed(const MpiRunOptions& options, const std::function<int(const Executor&)>& lead,
                    const std::function<std::unique_ptr<TrialSource>()>& source) {
-  // The timeout before MPI_Init, which is collective; a bad value is said after it, by rank 0.
-  double timeout_s = options.timeout_s;
-  std::exception_ptr error;
-  try {
-    timeout_s = TimeoutSeconds(options.timeout_s);
-  } catch (...) {
-    error = std::current_exception();
-  }
-  int provided = 0;
-  if (WithDeadline(timeout_s, "MPI_Init_thread", [&] {
-        return MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);
-      }) != MPI_SUCCESS) {
-    throw std::runtime_error("MPI_Init_thread failed");
-  }
-  const auto finalize = [&] { WithDeadline(timeout_s, "MPI_Finalize", [] { return MPI_Finalize(); }); };
-  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
-  int size = 1;
-  Check(MPI_Comm_rank(MPI_COMM_WORLD, &g_rank), "MPI_Comm_rank");
-  Check(MPI_Comm_size(MPI_COMM_WORLD, &size), "MPI_Comm_size");
-  if (provided < MPI_THREAD_SERIALIZED) AbortJob("the MPI library offers no MPI_THREAD_SERIALIZED");
+  const Session session(options.timeout_s);
+  const double timeout_s = session.timeout_s;
+  std::exception_ptr error = session.error;
   // The other ranks exit 0 but for their own fatal errors: rank 0's status is the job's (a
   // rank that exits non-zero first makes mpirun end the others, rank 0 before it has said why).
   if (error) {  // every rank reads the same variable; rank 0 says it
-    finalize();
+    session.Finalize();
     if (g_rank == 0) std::rethrow_exception(error);
     return 0;
   }
 
   if (g_rank != 0) {
     ServeTrials(source, options.threads, timeout_s);
-    finalize();
+    session.Finalize();
     return 0;
   }
 
-  std::snprintf(g_sigterm_message, sizeof g_sigterm_message, "%s",
-                "kickbench: the MPI job was ended (SIGTERM: a rank died, or the job was cancelled or ran out of "
-                "time); the conditions finished so far stay staged: run the same command again, with any number "
-                "of ranks, to resume\n");
-  struct sigaction action = {};
-  action.sa_handler = OnSigterm;
-  sigaction(SIGTERM, &action, nullptr);
-
+  SayWhenTerminated("the conditions finished so far stay staged: run the same command again, with any number "
+                    "of ranks, to resume");
   int status = 0;
   std::string fingerprint;
   try {
@@ -789,7 +908,7 @@ int RunDistributed(const MpiRunOptions& options, const std::function<int(const E
     error = std::current_exception();
   }
   {
-    LeadExecutor executor(size, options.threads, timeout_s, fingerprint);
+    LeadExecutor executor(session.size, options.threads, timeout_s, fingerprint);
     if (!error) {
       try {
         status = lead(executor);
@@ -800,7 +919,68 @@ int RunDistributed(const MpiRunOptions& options, const std::function<int(const E
     executor.Finish();
   }
   signal(SIGTERM, SIG_DFL);
-  finalize();
+  session.Finalize();
+  if (error) std::rethrow_exception(error);
+  return status;
+}
+
+int RunEverywhere(const MpiRunOptions& options, const std::function<std::string()>& fingerprint,
+                  const std::function<int(const harness::TaskMap& tasks, bool lead)>& body) {
+  const Session session(options.timeout_s);
+  std::exception_ptr error = session.error;
+  if (g_rank == 0) SayWhenTerminated("nothing was written");
+  // Every rank's inputs against rank 0's (a hash of each fingerprint, gathered on rank 0).
+  if (!error) {
+    std::string mine;
+    try {
+      mine = ContentHash(fingerprint());
+    } catch (...) {
+      error = std::current_exception();
+      mine = "unreadable";
+    }
+    mine.resize(32, ' ');
+    std::string all(32 * static_cast<size_t>(session.size), ' ');
+    MPI_Request request;
+    Check(MPI_Igather(mine.data(), 32, MPI_CHAR, all.data(), 32, MPI_CHAR, 0, MPI_COMM_WORLD, &request), "MPI_Igather");
+    WaitOrAbort(&request, Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(session.timeout_s)),
+                "comparing the ranks' inputs");
+    int differs = 0;
+    if (g_rank == 0) {
+      for (int r = 1; r < session.size && !differs; ++r) differs = all.compare(32 * r, 32, mine) != 0 ? r : 0;
+    }
+    Check(MPI_Bcast(&differs, 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Bcast");
+    if (differs && !error) {
+      error = std::make_exception_ptr(std::invalid_argument(
+          "MPI rank " + std::to_string(differs) + " read other inputs than rank 0 (the robot, data files or the "
+          "binary differ): every rank must see the same files and run the same build"));
+    }
+  }
+  int status = 0;
+  if (!error) {
+    const RankTaskMap tasks(session.size, options.threads, session.timeout_s);
+    try {
+      status = body(tasks, g_rank == 0);
+    } catch (const std::exception& e) {
+      // The same inputs and the same gathered results give every rank the same error; rank 0
+      // says it. An error of this rank alone (its own files) ends the job with its line.
+      if (g_rank != 0 && dynamic_cast<const std::invalid_argument*>(&e) == nullptr &&
+          dynamic_cast<const std::runtime_error*>(&e) == nullptr) {
+        AbortJob(e.what());
+      }
+      error = std::current_exception();
+    }
+  }
+  // The other ranks wait for rank 0 to have written (however long its figures take) before
+  // MPI_Finalize, whose deadline is short.
+  MPI_Request done;
+  Check(MPI_Ibarrier(MPI_COMM_WORLD, &done), "MPI_Ibarrier");
+  for (int finished = 0; !finished; std::this_thread::sleep_for(kWorkerIdle)) {
+    Check(MPI_Test(&done, &finished, MPI_STATUS_IGNORE), "MPI_Test");
+  }
+  if (g_rank == 0) signal(SIGTERM, SIG_DFL);
+  session.Finalize();
+  if (g_rank != 0) return 0;
   if (error) std::rethrow_exception(error);
   return status;
 }

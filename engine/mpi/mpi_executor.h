@@ -25,6 +25,7 @@
 
 #include "engine/executor.h"
 #include "engine/trial_source.h"
+#include "harness/task_map.h"
 
 namespace kickbench::engine {
 
@@ -46,5 +47,18 @@ struct MpiRunOptions {
 // number.
 int RunDistributed(const MpiRunOptions& options, const std::function<int(const Executor&)>& lead,
                    const std::function<std::unique_ptr<TrialSource>()>& source);
+
+// The other way to share work, for the motor experiments (harness/task_map.h), whose tasks are
+// few and of equal cost: every rank runs `body` (the whole command, SPMD) with a TaskMap that
+// runs task i on rank i mod size (on `threads` TBB threads) and gives every rank every
+// result (an all-gather that ends the job with one line when a peer has not joined it within
+// `timeout_s` plus twice this rank's own share's time: a peer that died or hangs). So every
+// rank computes the same results; `lead` is true on rank 0 only, which alone writes and
+// prints. `fingerprint()` (the inputs each rank read: binary, robot, data files) must be the
+// same on every rank, or rank 0 throws std::invalid_argument before `body` runs. An error on
+// rank 0 is thrown there after every rank has stopped; another rank's ends the job with its
+// one line. Returns rank 0's status (0 on the others).
+int RunEverywhere(const MpiRunOptions& options, const std::function<std::string()>& fingerprint,
+                  const std::function<int(const harness::TaskMap& tasks, bool lead)>& body);
 
 }  // namespace kickbench::engine

@@ -1,4 +1,4 @@
-// A build without MPI: RunDistributed refuses (engine/mpi/mpi_executor.h).
+// A build without MPI: RunDistributed and RunEverywhere refuse (engine/mpi/mpi_executor.h).
 #include <stdexcept>
 
 #include "engine/mpi/mpi_executor.h"
@@ -12,6 +12,11 @@ int RunDistributed(const MpiRunOptions&, const std::function<int(const Executor&
   throw std::invalid_argument(
       "option --mpi: expected a build with MPI, got one without (install libopenmpi-dev and openmpi-bin, "
       "scripts/install_deps.sh, and configure again)");
+}
+
+int RunEverywhere(const MpiRunOptions& options, const std::function<std::string()>&,
+                  const std::function<int(const harness::TaskMap&, bool)>&) {
+  return RunDistributed(options, {}, {});
 }
 
 }  // namespace kickbench::engine

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -196,6 +197,71 @@ TEST_F(MpiCliTest, KickSynthAndReplayUnderMpiWriteTheBytesOfOneProcess) {
   ASSERT_EQ(mr.exit_code, 0) << mr.err;
   EXPECT_EQ(ReadAll(r1 / "replay.csv"), ReadAll(r2 / "replay.csv"));
   EXPECT_FALSE(ReadAll(r1 / "replay.csv").empty());
+}
+
+// A motor study's files with what changes from run to run taken out: the date, the wall
+// times (in JSON: "timing_s" and every "*time_s" key) and the output directory's name.
+void DropTimes(nlohmann::json* j) {
+  if (!j->is_object() && !j->is_array()) return;
+  if (j->is_object()) {
+    for (auto it = j->begin(); it != j->end();) {
+      const std::string& key = it.key();
+      const bool time = key == "timing_s" || key == "date" ||
+                        (key.size() >= 6 && key.compare(key.size() - 6, 6, "time_s") == 0);
+      it = time ? j->erase(it) : std::next(it);
+    }
+  }
+  for (nlohmann::json& v : *j) DropTimes(&v);
+}
+
+std::map<std::string, std::string> StudyFiles(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() == ".png") continue;  // drawn from the CSVs compared here
+    std::string text = ReadAll(e.path());
+    for (size_t at; (at = text.find(dir.string())) != std::string::npos;) text.replace(at, dir.string().size(), "OUT");
+    if (e.path().extension() == ".json") {
+      nlohmann::json j = nlohmann::json::parse(text);
+      DropTimes(&j);
+      files[e.path().filename().string()] = j.dump(1);
+      continue;
+    }
+    std::istringstream in(text);
+    std::string kept;
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("# date", 0) != 0) kept += line + "\n";
+    }
+    files[e.path().filename().string()] = kept;
+  }
+  return files;
+}
+
+// The motor studies share their simulations among the ranks (RunEverywhere): the same files
+// as one process; bad input is one line from rank 0.
+TEST_F(MpiCliTest, MotorStudiesUnderMpiWriteTheFilesOfOneProcess) {
+  const fs::path d1 = dir_ / "delay1", d2 = dir_ / "delay_mpi";
+  const std::string delay = "motor delay --robots 2 --trials 5 --seed 3";
+  ASSERT_EQ(Run(delay + " --out '" + d1.string() + "'").exit_code, 0);
+  const RunResult md = RunMpi(2, delay + " --mpi --out '" + d2.string() + "'");
+  ASSERT_EQ(md.exit_code, 0) << md.err;
+  const auto delay_files = StudyFiles(d1);
+  EXPECT_EQ(delay_files, StudyFiles(d2));
+  ASSERT_TRUE(delay_files.count("delay_trials.csv"));
+  EXPECT_GT(delay_files.at("delay_trials.csv").size(), 2000u);  // 2 robots x 11 motors x 5 trials
+
+  const fs::path e1 = dir_ / "eval1", e2 = dir_ / "eval_mpi";
+  const std::string evaluate = "motor evaluate --robots 1,2 --heights-deg 5 --schemes 1:3,2:2 --json";
+  const RunResult a = Run(evaluate + " --out '" + e1.string() + "'");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const RunResult me = RunMpi(3, evaluate + " --mpi --out '" + e2.string() + "'");
+  ASSERT_EQ(me.exit_code, 0) << me.err;
+  EXPECT_EQ(StudyFiles(e1), StudyFiles(e2));
+  EXPECT_TRUE(fs::exists(e2 / "table2.md"));
+
+  const RunResult bad = RunMpi(2, "motor delay --robots 0 --mpi --out '" + (dir_ / "bad").string() + "'");
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
 TEST_F(MpiCliTest, BadInputIsOneLineAndExitTwo) {
