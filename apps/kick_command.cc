@@ -73,12 +73,12 @@ engine::KickCondition KickConditionOf(const KickOptions& o) {
   condition.leg = engine::ParseLeg("--leg", o.leg);
   condition.ball_offset = ParsePair("--ball-offset-mm", o.ball_offset_mm) * 1e-3;
   if (condition.ball_offset.cwiseAbs().maxCoeff() > 0.5) {  // as a suite's ball_offset_mm
-    throw std::invalid_argument("option --ball-offset-mm: expected x,y within +-500 mm, got '" + o.ball_offset_mm + "'");
+    throw std::invalid_argument("option --ball-offset-mm: expected x,y within +-500 mm, got " + text::Quote(o.ball_offset_mm));
   }
   condition.speed_fraction = o.speed_fraction;
   condition.name = o.name.empty() ? std::string(kickstack::KickTypeName(condition.kick)) + "_" + o.leg : o.name;
   if (!engine::IsValidConditionName(condition.name)) {
-    throw std::invalid_argument("option --name: expected 1-64 letters, digits, '_' or '-', got '" + condition.name + "'");
+    throw std::invalid_argument("option --name: expected 1-64 letters, digits, '_' or '-', got " + text::Quote(condition.name));
   }
   if (o.trials < 1 || o.trials > 100000) {
     throw std::invalid_argument("option --trials: expected a count in [1, 100000], got " + std::to_string(o.trials));
@@ -171,7 +171,7 @@ int RunKick(const KickOptions& o) {
         const engine::KickCondition c = KickConditionOf(o);
         const std::string fingerprint = engine::ConditionsManifest({&c}, RobotSidecarPath(o.robot)).dump();
         return engine::ConditionTrialSource(LoadRobotOption(o.robot), fingerprint, [c, &o](const std::string& name) {
-          if (name != c.name) throw std::invalid_argument("kick: expected condition '" + c.name + "', got '" + name + "'");
+          if (name != c.name) throw std::invalid_argument("kick: expected condition '" + c.name + "', got " + text::Quote(name));
           return engine::NamedCondition{c, o.seed};
         });
       });

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "engine/mpi/mpi_executor.h"
+#include "text/echo.h"
 
 namespace kickbench::apps {
 
@@ -57,10 +58,10 @@ Eigen::Vector2d ParsePair(const std::string& option, const std::string& value) {
   double x, y;
   char comma;
   if (!(in >> x >> comma >> y) || comma != ',' || !(in >> std::ws).eof()) {
-    throw std::invalid_argument("option " + option + ": expected two numbers 'x,y', got '" + value + "'");
+    throw std::invalid_argument("option " + option + ": expected two numbers 'x,y', got " + text::Quote(value));
   }
   if (!std::isfinite(x) || !std::isfinite(y)) {
-    throw std::invalid_argument("option " + option + ": expected two finite numbers 'x,y', got '" + value + "'");
+    throw std::invalid_argument("option " + option + ": expected two finite numbers 'x,y', got " + text::Quote(value));
   }
   return Eigen::Vector2d(x, y);
 }

@@ -13,6 +13,7 @@
 #include "engine/replay.h"
 #include "engine/runner.h"
 #include "engine/suite.h"
+#include "text/echo.h"
 
 namespace kickbench::apps {
 namespace {
@@ -81,7 +82,7 @@ int RunReplayBall(const ReplayOptions& o) {
   const harness::WorldConfig world = World(o, model, &context);
   WarnIfNotRelease();
   if (o.launch != "sliding" && o.launch != "rolling") {
-    throw std::invalid_argument("option --launch: expected sliding or rolling, got '" + o.launch + "'");
+    throw std::invalid_argument("option --launch: expected sliding or rolling, got " + text::Quote(o.launch));
   }
   context["launch"] = o.launch;
   const engine::BallReplay r = engine::ReplayBall(model, track, world, o.fit_samples, o.launch == "sliding");

@@ -52,7 +52,7 @@ int RunSim(const SimOptions& o) {
   }
   const Eigen::Vector2d start = ParsePair("--ball-start-m", o.ball_start_m);
   if (start.cwiseAbs().maxCoeff() > 100) {
-    throw std::invalid_argument("option --ball-start-m: expected a start within +-100 m, got '" + o.ball_start_m + "'");
+    throw std::invalid_argument("option --ball-start-m: expected a start within +-100 m, got " + text::Quote(o.ball_start_m));
   }
   WarnIfNotRelease();
   const robot_model::RobotModel model =

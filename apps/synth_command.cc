@@ -15,6 +15,7 @@
 #include "engine/synth.h"
 #include "robot_model/pt2_motor_model.h"
 #include "stats/csv_table.h"
+#include "text/echo.h"
 
 namespace kickbench::apps {
 namespace {
@@ -61,7 +62,7 @@ int RunSynthJoints(const SynthOptions& o) {
     } else {
       joints = stats::SplitNameList(o.joints);
       for (const std::string& j : joints) {
-        if (!model.FindJoint(j)) throw std::invalid_argument("option --joints: expected joint names of the model, got '" + j + "'");
+        if (!model.FindJoint(j)) throw std::invalid_argument("option --joints: expected joint names of the model, got " + text::Quote(j));
       }
     }
     std::vector<double> heights;
@@ -69,7 +70,7 @@ int RunSynthJoints(const SynthOptions& o) {
       char* end = nullptr;
       const double v = std::strtod(h.c_str(), &end);
       if (end == h.c_str() || *end != '\0' || !(v > 0) || v > 60) {
-        throw std::invalid_argument("option --heights-deg: expected step heights in (0, 60] deg, got '" + h + "'");
+        throw std::invalid_argument("option --heights-deg: expected step heights in (0, 60] deg, got " + text::Quote(h));
       }
       heights.push_back(v * M_PI / 180.0);
     }
@@ -90,7 +91,7 @@ int RunSynthJoints(const SynthOptions& o) {
     log = engine::SynthKickLog(model, c, o.seed);
     truth["kick"] = c.name;
   } else {
-    throw std::invalid_argument("option --protocol: expected steps or kick, got '" + o.protocol + "'");
+    throw std::invalid_argument("option --protocol: expected steps or kick, got " + text::Quote(o.protocol));
   }
   Write(o, engine::JointLogCsv(log), truth, effects);
   std::printf("synth: wrote %s (%d cycles, %zu joints, %s rig)%s\n", o.out.c_str(), static_cast<int>(log.t.size()),

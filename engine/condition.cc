@@ -10,6 +10,7 @@
 #include "engine/effects_file.h"
 #include "kickstack/keyframe_kick.h"
 #include "robot_model/pt2_parameters_io.h"
+#include "text/echo.h"
 
 namespace kickbench::engine {
 
@@ -26,7 +27,7 @@ void SetEngineParam(const std::string& option, const std::string& assignment, ki
     known += (known.empty() ? "" : ", ") + std::string(f.name);
     if (name != f.name) continue;
     const auto fail = [&](const char* expected) {
-      throw std::invalid_argument("option " + option + ": " + name + ": expected " + expected + ", got '" + value + "'");
+      throw std::invalid_argument("option " + option + ": " + name + ": expected " + expected + ", got " + text::Quote(value));
     };
     std::visit([&](auto member) {
       using T = std::remove_reference_t<decltype(params->*member)>;
@@ -58,13 +59,13 @@ void SetEngineParam(const std::string& option, const std::string& assignment, ki
 kickstack::KickType ParseKickType(const std::string& option, const std::string& value) {
   if (value == "dmp") return kickstack::KickType::kDmp;
   if (value == "keyframe") return kickstack::KickType::kKeyframe;
-  throw std::invalid_argument(option + ": expected keyframe or dmp, got '" + value + "'");
+  throw std::invalid_argument(option + ": expected keyframe or dmp, got " + text::Quote(value));
 }
 
 robot_model::Side ParseLeg(const std::string& option, const std::string& value) {
   if (value == "left") return robot_model::Side::kLeft;
   if (value == "right") return robot_model::Side::kRight;
-  throw std::invalid_argument(option + ": expected left or right, got '" + value + "'");
+  throw std::invalid_argument(option + ": expected left or right, got " + text::Quote(value));
 }
 
 KickSetup::KickSetup(const robot_model::RobotModel& model)

@@ -35,6 +35,7 @@
 #include "harness/world.h"
 #include "stats/location_tests.h"
 #include "stats/time_series.h"
+#include "text/echo.h"
 
 namespace kickbench::engine {
 namespace {
@@ -164,7 +165,7 @@ SimConditionKey ParseSimConditionName(const std::string& text) {
   const auto hex = [&](const std::string& v) {
     size_t used = 0;
     const unsigned long long x = v.empty() ? 0 : std::stoull(v, &used, 16);
-    if (v.empty() || used != v.size()) throw bad("expected hex digits, got '" + v + "'");
+    if (v.empty() || used != v.size()) throw bad("expected hex digits, got " + text::Quote(v));
     return static_cast<uint64_t>(x);
   };
   const auto split = [](const std::string& v, char sep) {
@@ -187,7 +188,7 @@ SimConditionKey ParseSimConditionName(const std::string& text) {
   key.seed = hex(parts[1].substr(1));
   for (size_t i = 2; i < parts.size(); ++i) {
     const size_t eq = parts[i].find('=');
-    if (eq == std::string::npos) throw bad("expected effect=values, got '" + parts[i] + "'");
+    if (eq == std::string::npos) throw bad("expected effect=values, got " + text::Quote(parts[i]));
     harness::EffectSetting e;
     e.name = parts[i].substr(0, eq);
     std::string values = parts[i].substr(eq + 1);

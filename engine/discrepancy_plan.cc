@@ -19,6 +19,7 @@
 #include "engine/files.h"
 #include "harness/world.h"
 #include "robot_model/toml_reader.h"
+#include "text/echo.h"
 
 namespace kickbench::engine {
 namespace {
@@ -126,7 +127,7 @@ DiscrepancyPlan ParseDiscrepancyPlan(const std::string& text, const std::string&
         const auto it = std::find_if(d.suite.conditions.begin(), d.suite.conditions.end(),
                                      [&](const SuiteCondition& s) { return s.condition.name == c; });
         if (!it->reference || !it->reference->avg_ball_location_cm) {
-          t.Fail("conditions", "conditions with a reference avg_ball_location_cm in " + d.suite.path, "'" + c + "'");
+          t.Fail("conditions", "conditions with a reference avg_ball_location_cm in " + d.suite.path, text::Quote(c));
         }
       }
     } else {
@@ -134,8 +135,8 @@ DiscrepancyPlan ParseDiscrepancyPlan(const std::string& text, const std::string&
     }
     d.name = t.Has("name") ? t.String("name")
              : d.kind == DataKind::kAggregates ? d.suite.name : fs::path(d.file).stem().string();
-    if (!IsValidConditionName(d.name)) t.Fail("name", "1-64 letters, digits, '_' or '-'", "'" + d.name + "'");
-    if (!names.insert(d.name).second) t.Fail("name", "a name not used by another dataset", "'" + d.name + "'");
+    if (!IsValidConditionName(d.name)) t.Fail("name", "1-64 letters, digits, '_' or '-'", text::Quote(d.name));
+    if (!names.insert(d.name).second) t.Fail("name", "a name not used by another dataset", text::Quote(d.name));
     switch (d.kind) {
       case DataKind::kJoints: d.log = ReadJointLog(d.file, model); break;
       case DataKind::kBall: d.track = ReadBallTrack(d.file); break;

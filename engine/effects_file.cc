@@ -6,6 +6,7 @@
 #include "engine/files.h"
 #include "robot_model/pt2_motor_model.h"
 #include "robot_model/toml_reader.h"
+#include "text/echo.h"
 
 namespace kickbench::engine {
 namespace {
@@ -51,7 +52,7 @@ harness::EffectSetting ParseOne(const harness::EffectInfo& info, const TomlTable
       const std::vector<std::string> legs = Strings(t, "legs", "an array of \"left\" and \"right\"");
       if (legs.empty()) t.Fail("legs", "\"left\", \"right\" or both", "[]");
       for (const std::string& leg : legs) {
-        if (leg != "left" && leg != "right") t.Fail("legs", "\"left\", \"right\" or both", "'" + leg + "'");
+        if (leg != "left" && leg != "right") t.Fail("legs", "\"left\", \"right\" or both", text::Quote(leg));
         const size_t first = leg == "left" ? 0 : robot_model::kNumLegJoints / 2;
         for (size_t i = first; i < first + robot_model::kNumLegJoints / 2; ++i) {
           s.joints.emplace_back(robot_model::kLegJointNames[i]);
@@ -77,7 +78,7 @@ harness::EffectList ParseEffectsToml(const std::string& text, const std::string&
     if (info == nullptr) {
       std::string known;
       for (const harness::EffectInfo& e : harness::EffectLibrary()) known += (known.empty() ? "" : ", ") + e.name;
-      effects.Fail(name, "an effect of the library (" + known + ")", "'" + name + "'");
+      effects.Fail(name, "an effect of the library (" + known + ")", text::Quote(name));
     }
     if (node.is_array()) {
       for (const TomlTableReader& t : effects.Tables(name)) out.push_back(ParseOne(*info, t));

@@ -1,8 +1,10 @@
 #include "engine/files.h"
+#include "text/input_file.h"
 
 #include <unistd.h>
 
 #include <cerrno>
+#include <atomic>
 #include <chrono>
 #include <cstdarg>
 #include <cstdio>
@@ -43,11 +45,7 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
 }
 
 std::string ReadFileOrThrow(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(what + " " + path + ": expected a readable file, could not open it");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return text::ReadInputFile(path, what + " " + path, what + " " + path + ": expected a readable file, could not open it");
 }
 
 std::string ContentHash(std::string_view bytes) {
@@ -64,18 +62,26 @@ std::string ContentHash(std::string_view bytes) {
 std::string CodeVersion() { return KICKBENCH_VERSION; }
 std::string BuildType() { return KICKBENCH_BUILD_TYPE; }
 
+namespace {
+std::atomic<int> g_mpi_ranks{0};
+}  // namespace
+
+void SetContextMpiRanks(int ranks) { g_mpi_ranks = ranks; }
+
 nlohmann::json ContextBlock(int threads, uint64_t seed) {
   char host[256] = "unknown";
   ::gethostname(host, sizeof host - 1);
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   char date[32];
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return {{"code_version", KICKBENCH_VERSION},
-          {"build_type", KICKBENCH_BUILD_TYPE},
-          {"host", host},
-          {"threads", threads},
-          {"seed", seed},
-          {"date", date}};
+  nlohmann::json context = {{"code_version", KICKBENCH_VERSION},
+                             {"build_type", KICKBENCH_BUILD_TYPE},
+                             {"host", host},
+                             {"threads", threads},
+                             {"seed", seed},
+                             {"date", date}};
+  if (g_mpi_ranks > 0) context["mpi_ranks"] = g_mpi_ranks.load();
+  return context;
 }
 
 

@@ -29,6 +29,9 @@ std::string BuildType();
 
 // Context block: code version, build type, host, threads, seed, date (UTC, ISO 8601).
 nlohmann::json ContextBlock(int threads, uint64_t seed);
+// Under MPI (engine/mpi/mpi_executor.h sets it on rank 0): the job's rank count, which the
+// context block then records as `mpi_ranks` (its `threads` are per rank). 0: no MPI job.
+void SetContextMpiRanks(int ranks);
 
 // `value` printed with the printf `format` ("%.3g"), as a string.
 std::string Format(const char* format, double value);

@@ -11,6 +11,7 @@
 #include "plotting/figure.h"
 #include "robot_model/toml_reader.h"
 #include "stats/proportion_tests.h"
+#include "text/echo.h"
 
 namespace kickbench::engine {
 namespace {
@@ -156,7 +157,7 @@ class GateTrials : public TrialSource {
   TrialRecipe Trial(const std::string& condition, int index) const override {
     const auto it = conditions_.find(condition);
     if (it == conditions_.end()) {
-      throw std::invalid_argument("gate " + gate_.path + ": expected a condition of its suite, got '" + condition + "'");
+      throw std::invalid_argument("gate " + gate_.path + ": expected a condition of its suite, got " + text::Quote(condition));
     }
     return {&model_, setup_->Spec(it->second.first, gate_.suite.seed, index), it->second.second};
   }

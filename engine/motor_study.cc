@@ -18,6 +18,7 @@
 #include "robot_model/pt2_parameters_io.h"
 #include "robot_model/robot_model.h"
 #include "robot_model/units.h"
+#include "text/echo.h"
 
 namespace kickbench::engine {
 namespace {
@@ -204,7 +205,7 @@ std::vector<double> ParseNumbers(const std::string& option, const std::string& v
     out.push_back(x);
   }
   if (out.empty()) {
-    throw std::invalid_argument("option " + option + ": expected at least one number, got '" + value + "'");
+    throw std::invalid_argument("option " + option + ": expected at least one number, got " + text::Quote(value));
   }
   return out;
 }
@@ -638,7 +639,7 @@ MotorEvaluatePlan PlanMotorEvaluate(const MotorEvaluateOptions& o) {
   options.other_robots.clear();
   for (double r : ParseNumbers("--robots", o.robots)) {
     if (r < 0 || r != std::floor(r)) {
-      throw std::invalid_argument("option --robots: expected robot indices >= 0, got '" + o.robots + "'");
+      throw std::invalid_argument("option --robots: expected robot indices >= 0, got " + text::Quote(o.robots));
     }
     options.other_robots.push_back(static_cast<int>(r));
   }

@@ -16,6 +16,7 @@
 #include "kickstack/keyframe_kick.h"
 #include "robot_model/mirror.h"
 #include "stats/csv_table.h"
+#include "text/echo.h"
 
 namespace kickbench::engine {
 namespace {
@@ -110,7 +111,7 @@ class SuiteTrials : public TrialSource {
   TrialRecipe Trial(const std::string& condition, int index) const override {
     const auto it = factories_.find(condition);
     if (it == factories_.end()) {
-      throw std::invalid_argument("suite " + suite_.path + ": expected a condition of the suite, got '" + condition + "'");
+      throw std::invalid_argument("suite " + suite_.path + ": expected a condition of the suite, got " + text::Quote(condition));
     }
     const KickCondition& c = *it->second.first;
     return {&setups_->model(c), setups_->setup(c).Spec(c, suite_.seed, index), it->second.second};
@@ -141,7 +142,7 @@ std::unique_ptr<TrialSource> SuiteTrialSource(const Suite& suite, const robot_mo
     for (const SuiteCondition& sc : suite.conditions) {
       if (sc.condition.name == name) return NamedCondition{WithExtraEffects(sc.condition, extra, extra_source), seed};
     }
-    throw std::invalid_argument("suite " + suite.path + ": expected a condition of the suite, got '" + name + "'");
+    throw std::invalid_argument("suite " + suite.path + ": expected a condition of the suite, got " + text::Quote(name));
   });
 }
 

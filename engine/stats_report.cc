@@ -17,6 +17,7 @@
 #include "stats/shapiro_francia.h"
 #include "stats/shapiro_wilk.h"
 #include "stats/welch.h"
+#include "text/echo.h"
 
 namespace kickbench::engine {
 namespace {
@@ -48,7 +49,7 @@ stats::RoystonVariant ParseVariant(const std::string& text) {
   try {
     return stats::ParseRoystonVariant(text);
   } catch (const std::invalid_argument&) {
-    throw std::invalid_argument("--variant: expected 'mvn' or 'sw-only', got '" + text + "'");
+    throw std::invalid_argument("--variant: expected 'mvn' or 'sw-only', got " + text::Quote(text));
   }
 }
 
@@ -145,7 +146,7 @@ StatsReport RoystonReport(const StatsOptions& o) {
 
 StatsReport ShapiroReport(const StatsOptions& o) {
   if (o.test != "sw" && o.test != "sf") {
-    throw std::invalid_argument("--test: expected 'sw' or 'sf', got '" + o.test + "'");
+    throw std::invalid_argument("--test: expected 'sw' or 'sf', got " + text::Quote(o.test));
   }
   const bool francia = o.test == "sf";
   const CsvTable table = CsvTable::ReadFile(o.file);
@@ -194,7 +195,7 @@ StatsReport ShapiroReport(const StatsOptions& o) {
 StatsReport KickStatisticsReport(const StatsOptions& o) {
   CheckAlpha(o.alpha);
   if (o.origin != "start" && o.origin != "field") {
-    throw std::invalid_argument("--origin: expected 'start' or 'field', got '" + o.origin + "'");
+    throw std::invalid_argument("--origin: expected 'start' or 'field', got " + text::Quote(o.origin));
   }
   if (!std::isfinite(o.direction_deg)) {
     throw std::invalid_argument("--direction-deg: expected a finite angle in degrees");

@@ -1,4 +1,5 @@
 #include "engine/world_settings.h"
+#include "text/echo.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -22,12 +23,12 @@ harness::WorldConfig ResolveWorld(const WorldSettings& s, const std::function<st
   if (s.actuation == "motor_constraint") {
     w.actuation = harness::Actuation::kMotorConstraint;
   } else if (s.actuation != "dc_motor") {
-    fail("actuation", "dc_motor or motor_constraint", "'" + s.actuation + "'");
+    fail("actuation", "dc_motor or motor_constraint", text::Quote(s.actuation));
   }
   if (s.solver == "dantzig") {
     w.solver = harness::ContactSolver::kDantzig;
   } else if (s.solver != "pgs") {
-    fail("solver", "pgs or dantzig", "'" + s.solver + "'");
+    fail("solver", "pgs or dantzig", text::Quote(s.solver));
   }
   if (s.solver_iterations < 1 || s.solver_iterations > 10000) {
     fail("solver_iterations", "a count in [1, 10000]", std::to_string(s.solver_iterations));
@@ -44,11 +45,11 @@ harness::WorldConfig ResolveWorld(const WorldSettings& s, const std::function<st
   }
   w.ball.contact_stiffness = s.ball_contact_stiffness_N_m;
   if (s.ball_contact != "impulse" && s.ball_contact != "bullet") {
-    fail("ball_contact", "impulse or bullet", "'" + s.ball_contact + "'");
+    fail("ball_contact", "impulse or bullet", text::Quote(s.ball_contact));
   }
   w.ball.impulse_impact = s.ball_contact == "impulse";
   if (s.rotor_inertia != "link" && s.rotor_inertia != "joint") {
-    fail("rotor_inertia", "link or joint", "'" + s.rotor_inertia + "'");
+    fail("rotor_inertia", "link or joint", text::Quote(s.rotor_inertia));
   }
   w.rotor_inertia_on_joint = s.rotor_inertia == "joint";
   w.fast_forward = s.fast_forward;

@@ -8,6 +8,7 @@
 
 #include "robot_model/toml_reader.h"
 #include "text/echo.h"
+#include "text/input_file.h"
 
 namespace kickbench::kickstack {
 namespace {
@@ -84,11 +85,8 @@ KeyframeKick ParseKeyframeKick(std::string_view toml_text, const std::string& so
 }
 
 KeyframeKick LoadKeyframeKick(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) Fail("key-frame kick " + path.string() + ": cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ParseKeyframeKick(ss.str(), path.string());
+  const std::string label = "key-frame kick " + path.string();
+  return ParseKeyframeKick(text::ReadInputFile(path.string(), label, label + ": cannot open file"), path.string());
 }
 
 std::filesystem::path DefaultKeyframeKickPath() {

@@ -12,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include "robot_model/toml_reader.h"
+#include "text/input_file.h"
 
 namespace kickbench::robot_model {
 namespace {
@@ -60,13 +61,7 @@ Pt2ParameterSet ParsePt2Toml(const std::string& text, const std::string& source)
 }
 
 Pt2ParameterSet ReadPt2Toml(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw std::invalid_argument(path + ": expected a readable TOML file, could not open it");
-  }
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  return ParsePt2Toml(contents.str(), path);
+  return ParsePt2Toml(text::ReadInputFile(path, path, path + ": expected a readable TOML file, could not open it"), path);
 }
 
 LegPt2Parameters ToLegPt2Parameters(const Pt2ParameterSet& set, const std::string& source) {

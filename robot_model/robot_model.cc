@@ -21,6 +21,7 @@
 
 #include "robot_model/toml_reader.h"
 #include "text/echo.h"
+#include "text/input_file.h"
 
 namespace kickbench::robot_model {
 namespace {
@@ -28,11 +29,7 @@ namespace {
 [[noreturn]] void Fail(const std::string& message) { throw std::invalid_argument(message); }
 
 std::string ReadFile(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) Fail(what + " " + path + ": cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return text::ReadInputFile(path, what + " " + path, what + " " + path + ": cannot open file");
 }
 
 // Captures urdfdom's (console_bridge's) error messages instead of printing them, so that a

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "text/echo.h"
+#include "text/input_file.h"
 
 namespace kickbench::robot_model {
 namespace {
@@ -223,14 +224,9 @@ std::vector<StepResponse> ParseStepResponses(const std::string& text, const std:
 
 std::vector<StepResponse> ReadStepResponses(const std::string& path,
                                             const StepResponseReadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw std::invalid_argument("step responses " + path +
-                                ": expected a readable file, could not open it");
-  }
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  return ParseStepResponses(contents.str(), path, options);
+  const std::string label = "step responses " + path;
+  return ParseStepResponses(text::ReadInputFile(path, label, label + ": expected a readable file, could not open it"), path,
+                            options);
 }
 
 void WriteStepResponses(std::ostream& out, std::span<const StepResponse> responses,

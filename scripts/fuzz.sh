@@ -14,7 +14,7 @@ shift 2 2>/dev/null || shift $#
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   targets=(suite robot_sidecar robot_urdf keyframe_kick pt2_parameters stats_csv step_responses
-           measured_kicks joint_log ball_track effects cli)
+           measured_kicks joint_log ball_track effects measured_plan gate_file demonstration cli)
 fi
 work="$build/fuzz-runs"
 
@@ -48,6 +48,14 @@ seeds() {
     effects)
       awk '/^```toml/ {on=1; next} /^```/ {on=0} on' "$root/docs/effects.md" > "$d/overlay.toml"
       printf '[effects.backlash]\nwidth_rad = 0.0175\nlegs = ["left"]\n' > "$d/backlash.toml" ;;
+    measured_plan)
+      cp "$root"/experiments/discrepancy/*.toml "$d/"
+      printf '[workflow]\nalpha = 0.05\nnull_samples = 10\n[[datasets]]\nkind = "kicks"\nfile = "kicks.csv"\nsuite = "suite.toml"\n[[datasets]]\nkind = "ball"\nfile = "track.csv"\nrole = "holdout"\n' > "$d/plan.toml" ;;
+    gate_file)
+      cp "$root"/experiments/gate/gate.toml "$d/"
+      printf '[gate]\nsuite = "gate_suite.toml"\nstages = [3, 6]\nalpha = 0.1\n[margins]\ndistance_m = 0.1\n' > "$d/small.toml" ;;
+    demonstration)
+      { echo "t_s,x_m,y_m,z_m"; for i in $(seq 0 20); do awk "BEGIN{t=$i*0.02; print t \",\" 0.1*t \",\" 0.05 \",\" 0.02*sin(t*7)}"; done; } > "$d/demo.csv" ;;
     cli)
       local n=0
       while IFS= read -r line; do

@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "text/echo.h"
+#include "text/input_file.h"
 
 namespace kickbench::stats {
 namespace {
@@ -68,12 +69,7 @@ bool IsBlank(std::string_view line) { return Trim(line).empty(); }
 }  // namespace
 
 CsvTable CsvTable::ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(path + ": cannot open the CSV file for reading");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw std::invalid_argument(path + ": read error");
-  return Parse(buffer.str(), path);
+  return Parse(text::ReadInputFile(path, path, path + ": cannot open the CSV file for reading"), path);
 }
 
 CsvTable CsvTable::Parse(std::string_view text, const std::string& source) {

@@ -763,6 +763,7 @@ struct Session {
     Check(MPI_Comm_rank(MPI_COMM_WORLD, &g_rank), "MPI_Comm_rank");
     Check(MPI_Comm_size(MPI_COMM_WORLD, &size), "MPI_Comm_size");
     if (provided < MPI_THREAD_SERIALIZED) AbortJob("the MPI library offers no MPI_THREAD_SERIALIZED");
+    SetContextMpiRanks(size);
   }
   void Finalize() const { WithDeadline(timeout_s, "MPI_Finalize", [] { return MPI_Finalize(); }); }
 

@@ -140,6 +140,11 @@ TEST_F(MpiCliTest, TwoRanksWriteTheFilesOfOneProcess) {
   // Rank 0's lines only: each condition's note once, as a single process prints it.
   EXPECT_EQ(std::count(m.err.begin(), m.err.end(), '\n'), std::count(a.err.begin(), a.err.end(), '\n')) << m.err;
   EXPECT_THAT(m.out, HasSubstr("wrote " + mpi.string()));
+  // The context says how it ran: 2 ranks of 1 thread; a single process names no ranks.
+  const nlohmann::json context = nlohmann::json::parse(ReadAll(mpi / "summary.json"))["context"];
+  EXPECT_EQ(context["mpi_ranks"], 2);
+  EXPECT_EQ(context["threads"], 1);
+  EXPECT_FALSE(nlohmann::json::parse(ReadAll(one / "summary.json"))["context"].contains("mpi_ranks"));
 }
 
 TEST_F(MpiCliTest, GateUnderMpiDecidesAsOneProcess) {
@@ -199,14 +204,15 @@ TEST_F(MpiCliTest, KickSynthAndReplayUnderMpiWriteTheBytesOfOneProcess) {
   EXPECT_FALSE(ReadAll(r1 / "replay.csv").empty());
 }
 
-// A motor study's files with what changes from run to run taken out: the date, the wall
-// times (in JSON: "timing_s" and every "*time_s" key) and the output directory's name.
+// A motor study's files with what changes from run to run taken out: the context block (the
+// CSVs' '# ' lines, the JSON's "context": date, threads, mpi_ranks), the wall times (in JSON:
+// "timing_s" and every "*time_s" key) and the output directory's name.
 void DropTimes(nlohmann::json* j) {
   if (!j->is_object() && !j->is_array()) return;
   if (j->is_object()) {
     for (auto it = j->begin(); it != j->end();) {
       const std::string& key = it.key();
-      const bool time = key == "timing_s" || key == "date" ||
+      const bool time = key == "timing_s" || key == "context" ||
                         (key.size() >= 6 && key.compare(key.size() - 6, 6, "time_s") == 0);
       it = time ? j->erase(it) : std::next(it);
     }
@@ -229,7 +235,7 @@ std::map<std::string, std::string> StudyFiles(const fs::path& dir) {
     std::istringstream in(text);
     std::string kept;
     for (std::string line; std::getline(in, line);) {
-      if (line.rfind("# date", 0) != 0) kept += line + "\n";
+      if (line.rfind("# ", 0) != 0) kept += line + "\n";
     }
     files[e.path().filename().string()] = kept;
   }
@@ -248,6 +254,7 @@ TEST_F(MpiCliTest, MotorStudiesUnderMpiWriteTheFilesOfOneProcess) {
   EXPECT_EQ(delay_files, StudyFiles(d2));
   ASSERT_TRUE(delay_files.count("delay_trials.csv"));
   EXPECT_GT(delay_files.at("delay_trials.csv").size(), 2000u);  // 2 robots x 11 motors x 5 trials
+  EXPECT_EQ(nlohmann::json::parse(ReadAll(d2 / "delay_summary.json"))["context"]["mpi_ranks"], 2);
 
   const fs::path e1 = dir_ / "eval1", e2 = dir_ / "eval_mpi";
   const std::string evaluate = "motor evaluate --robots 1,2 --heights-deg 5 --schemes 1:3,2:2 --json";
