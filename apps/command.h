@@ -82,5 +82,6 @@ void RegisterEffectsCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterReplayCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterSynthCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterDiscrepancyCommand(CLI::App& app, CommandRegistry& registry);
+void RegisterViewCommand(CLI::App& app, CommandRegistry& registry);
 
 }  // namespace kickbench::apps

@@ -40,6 +40,7 @@ int RunCommandLine(int argc, char** argv, bool run_command) {
   RegisterReplayCommand(app, registry);
   RegisterSynthCommand(app, registry);
   RegisterDiscrepancyCommand(app, registry);
+  RegisterViewCommand(app, registry);
 
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

@@ -1,8 +1,13 @@
 // `kickbench replay joints LOG.csv | ball TRACK.csv | kicks KICKS.csv --suite SUITE.toml`:
 // measured data replayed in simulation (engine/replay.h), with residuals per channel and a
 // figure, written to --out. Every input is read and checked before anything is simulated or
-// written.
+// written. `kickbench replay trial --suite SUITE.toml --condition NAME --trial I | --seed S`:
+// one trial of a suite run again with the trace and its 3-D view (engine/trial_replay.h), its
+// outcome row compared byte for byte with the run's trials.csv.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -13,6 +18,7 @@
 #include "engine/replay.h"
 #include "engine/runner.h"
 #include "engine/suite.h"
+#include "engine/trial_replay.h"
 #include "text/echo.h"
 
 namespace kickbench::apps {
@@ -20,6 +26,12 @@ namespace {
 
 struct ReplayOptions {
   std::string input;
+  std::string condition;
+  int trial = -1;
+  uint64_t seed = 0;
+  bool have_seed = false;
+  bool notable = false;
+  std::string trials_csv;
   std::string out;
   std::string effects_file;
   std::string robot;
@@ -128,6 +140,80 @@ int RunReplayKicks(const ReplayOptions& o) {
       });
 }
 
+// Prints what a replayed trial gave and how its row compares; returns the exit status.
+int ReportReplayedTrial(const ReplayOptions& o, const engine::TrialReplayResult& r, const std::string& out,
+                        const std::string& trials_csv, const std::string& what) {
+  std::printf("%s, trial %d%s (seed %llu): %s, %.3f m, %.2f deg; wrote %s/view.html (the 3-D view), trace.csv, "
+              "trial.csv and the figures\n",
+              o.condition.c_str(), r.index, what.c_str(), static_cast<unsigned long long>(r.outcome.seed),
+              harness::TrialStatusName(r.outcome.status), r.outcome.distance_m, r.outcome.angle_rad * 180 / M_PI,
+              out.c_str());
+  if (trials_csv.empty()) {
+    std::printf("  no trials.csv to compare with (--trials-csv)\n");
+    return 0;
+  }
+  if (!r.compared) {
+    std::printf("  %s holds no row of this trial: not compared\n", trials_csv.c_str());
+    return 0;
+  }
+  if (r.identical) {
+    std::printf("  outcome row identical to %s, byte for byte\n", trials_csv.c_str());
+    return 0;
+  }
+  std::printf("  outcome row DIFFERS from %s (the code, the build or the data changed since the run):\n"
+              "  run:    %s  replay: %s",
+              trials_csv.c_str(), r.recorded_row.c_str(), r.row.c_str());
+  return 1;
+}
+
+int RunReplayTrial(const ReplayOptions& o) {
+  const int given = (o.trial >= 0) + o.have_seed + o.notable;
+  if (given != 1) {
+    throw std::invalid_argument("replay trial: expected one of --trial, --seed or --notable, got " +
+                                std::string(given == 0 ? "none" : "more than one"));
+  }
+  const engine::Suite suite = engine::LoadSuite(o.suite);
+  const robot_model::RobotModel model = LoadRobotOption(o.robot);
+  // The run's trials.csv: as given, else the suite's default results directory's if it is there.
+  std::string trials_csv = o.trials_csv;
+  const std::string default_csv = "results/" + suite.name + "/trials.csv";
+  if (trials_csv.empty() && std::filesystem::exists(default_csv)) trials_csv = default_csv;
+  std::vector<std::pair<int, std::string>> trials;  // index, what
+  if (o.notable) {
+    if (trials_csv.empty()) {
+      throw std::invalid_argument("option --notable: expected a trials.csv (--trials-csv, or " + default_csv +
+                                  "), got none");
+    }
+    for (const engine::NotableTrial& t :
+         engine::NotableTrials(ReadFileOrThrow(trials_csv, "option --trials-csv:"), trials_csv, o.condition)) {
+      bool seen = false;
+      for (auto& [index, what] : trials) {
+        if (index == t.index) {
+          what += ", " + t.what;
+          seen = true;
+        }
+      }
+      if (!seen) trials.emplace_back(t.index, t.what);
+    }
+    if (trials.empty()) {
+      throw std::invalid_argument("option --notable: expected rows of condition '" + o.condition + "' in " + trials_csv +
+                                  ", got none");
+    }
+  } else {
+    trials.emplace_back(o.have_seed ? engine::TrialIndexOfSeed(suite, model, o.condition, o.seed) : o.trial, "");
+  }
+  WarnIfNotRelease();
+  int status = 0;
+  for (const auto& [index, what] : trials) {
+    const std::string dir = "trial_" + std::to_string(index);
+    const std::string out = o.out.empty() ? "results/" + suite.name + "/" + o.condition + "/" + dir
+                                          : (o.notable ? o.out + "/" + dir : o.out);
+    const engine::TrialReplayResult r = engine::ReplaySuiteTrial(suite, model, o.condition, index, out, trials_csv);
+    status = std::max(status, ReportReplayedTrial(o, r, out, trials_csv, what.empty() ? "" : " (" + what + ")"));
+  }
+  return status;
+}
+
 }  // namespace
 
 void RegisterReplayCommand(CLI::App& app, CommandRegistry& registry) {
@@ -155,6 +241,22 @@ void RegisterReplayCommand(CLI::App& app, CommandRegistry& registry) {
   kicks->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str();
   AddMpiFlag(kicks, &o->mpi);
   registry.Add(kicks, [o] { return RunReplayKicks(*o); });
+  CLI::App* trial = replay->add_subcommand(
+      "trial", "Run one trial of a suite again with the trace and its 3-D view; its row checked against trials.csv");
+  trial->add_option("--suite", o->suite, "The suite the trial belongs to")->required();
+  trial->add_option("--condition", o->condition, "The trial's condition (trials.csv's condition column)")->required();
+  trial->add_option("--trial", o->trial, "The trial index (trials.csv's trial column)")->check(CLI::NonNegativeNumber);
+  trial->add_option_function<uint64_t>(
+      "--seed", [o](const uint64_t& s) { o->seed = s; o->have_seed = true; },
+      "The trial's seed (trials.csv's seed column), instead of --trial");
+  trial->add_flag("--notable", o->notable,
+                  "Instead of one trial: the condition's shortest, median and longest kick and its first fall in "
+                  "trials.csv, each into <out>/trial_<index>");
+  trial->add_option("--trials-csv", o->trials_csv,
+                    "The run's trials.csv to compare with (default results/<suite>/trials.csv when it exists)");
+  trial->add_option("--out", o->out, "Output directory (default results/<suite>/<condition>/trial_<index>)");
+  AddRobotOption(trial, &o->robot);
+  registry.Add(trial, [o] { return RunReplayTrial(*o); });
 }
 
 }  // namespace kickbench::apps

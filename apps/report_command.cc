@@ -1,5 +1,6 @@
 // `kickbench report [--results DIR] [--suites a,b] [--out FILE]`: writes REPORT.md, the
-// overview of the experiments' results (engine/overview.h), atomically.
+// overview of the experiments' results (engine/overview.h), and REPORT.html beside it (the same
+// content with the figures inline, engine/report_html.h), each atomically.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -7,6 +8,7 @@
 #include "apps/command.h"
 #include "apps/output.h"
 #include "engine/overview.h"
+#include "engine/report_html.h"
 #include "stats/csv_table.h"
 
 namespace kickbench::apps {
@@ -22,8 +24,15 @@ int RunReport(const ReportOptions& o) {
   engine::OverviewOptions options;
   if (!o.suites.empty()) options.suites = stats::SplitNameList(o.suites);
   const std::string out = o.out.empty() ? o.results + "/REPORT.md" : o.out;
-  WriteFileAtomically(out, engine::OverviewMarkdown(o.results, options));
-  std::printf("report: wrote %s\n", out.c_str());
+  if (options.date.empty()) options.date = engine::NowUtc();  // the same date in both files
+  const std::string markdown = engine::OverviewMarkdown(o.results, options);
+  const std::string html = engine::OverviewHtml(o.results, options);
+  std::string html_out = out;
+  if (html_out.size() > 3 && html_out.substr(html_out.size() - 3) == ".md") html_out.resize(html_out.size() - 3);
+  html_out += ".html";
+  WriteFileAtomically(out, markdown);
+  WriteFileAtomically(html_out, html);
+  std::printf("report: wrote %s and %s\n", out.c_str(), html_out.c_str());
   return 0;
 }
 

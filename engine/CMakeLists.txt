@@ -10,3 +10,9 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/files.cc PROPERTIES COMP
   "KICKBENCH_VERSION=\"${KICKBENCH_GIT_VERSION}\";KICKBENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
 # The MPI executor, a library of its own (engine/mpi/CMakeLists.txt).
 add_subdirectory(mpi)
+# The 3-D view's page (engine/view.h): HTML, CSS and script in one file, compiled in as a string
+# so that view.html needs nothing beside the binary; CMake reconfigures when the page changes.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/assets/viewer.html KB_VIEWER_HTML)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/assets/viewer_template.cc.in ${CMAKE_CURRENT_BINARY_DIR}/viewer_template.cc @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/assets/viewer.html)
+target_sources(kb_engine PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/viewer_template.cc)

@@ -7,7 +7,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/files.h"
+#include "engine/trial_replay.h"
 
 namespace kickbench::engine {
 namespace {
@@ -69,6 +72,8 @@ std::vector<fs::path> FilesWithExtension(const fs::path& dir, const std::string&
 
 std::string Fenced(const std::string& text) { return "```\n" + text + "```\n"; }
 
+}  // namespace
+
 std::string NowUtc() {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm utc{};
@@ -77,6 +82,8 @@ std::string NowUtc() {
   std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
   return text;
 }
+
+namespace {
 
 void Foundation(const fs::path& dir, std::ostream& md) {
   md << "\n## Foundation: the NAO V5 standing in Bullet, the SPL ball\n\n"
@@ -102,8 +109,48 @@ void Foundation(const fs::path& dir, std::ostream& md) {
 
 // A suite's table.md with its figure links made relative to the results directory.
 void SuiteTable(const fs::path& dir, const std::string& name, std::ostream& md) {
-  static const std::regex kLocalPng(R"(\]\(([^)/][^):]*\.png)\))");
+  static const std::regex kLocalPng(R"(\]\(([^)/#][^):]*\.(png|html))\))");
   md << "\n" << std::regex_replace(Read(dir / "table.md"), kLocalPng, "](" + name + "/$1)");
+}
+
+// Each condition's notable trials (engine/trial_replay.h) with the command that runs one again
+// with its 3-D view, linked to the view when it was (<condition>/trial_<i>/view.html).
+void NotableTrialsList(const fs::path& dir, const std::string& name, std::ostream& md) {
+  std::vector<std::string> conditions;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    if (e.is_directory() && fs::exists(e.path() / "trials.csv")) conditions.push_back(e.path().filename().string());
+  }
+  if (conditions.empty()) return;
+  std::sort(conditions.begin(), conditions.end());
+  std::string suite_path = "SUITE.toml";
+  try {
+    const nlohmann::json summary = nlohmann::json::parse(Read(dir / "summary.json"));
+    if (summary.contains("context") && summary["context"].contains("suite")) {
+      suite_path = summary["context"]["suite"].value("path", suite_path);
+    }
+  } catch (const nlohmann::json::exception&) {
+  }
+  std::string list;
+  for (const std::string& c : conditions) {
+    const fs::path csv = dir / c / "trials.csv";
+    const std::vector<NotableTrial> notable = NotableTrials(Read(csv), csv.string(), c);
+    if (notable.empty()) continue;
+    list += "- `" + c + "`:";
+    for (size_t i = 0; i < notable.size(); ++i) {
+      const NotableTrial& t = notable[i];
+      const std::string trial = "trial " + std::to_string(t.index);
+      const std::string view = name + "/" + c + "/trial_" + std::to_string(t.index) + "/view.html";
+      list += std::string(i ? "," : "") + " " + t.what + " " +
+              (fs::exists(dir / c / ("trial_" + std::to_string(t.index)) / "view.html") ? "[" + trial + "](" + view + ")" : trial) +
+              Format(" (%.3f m)", t.distance_m);
+    }
+    list += "\n";
+  }
+  if (list.empty()) return;
+  md << "\nNotable trials (`kickbench replay trial --suite " << suite_path
+     << " --condition NAME --trial I` runs one again, bit for bit, with its trace and 3-D view; "
+        "`--notable` runs these):\n\n"
+     << list;
 }
 
 void DmpFigures(const fs::path& dir, std::ostream& md) {
@@ -182,6 +229,7 @@ std::string OverviewMarkdown(const fs::path& results, const OverviewOptions& opt
   if (fs::is_directory(results / "foundation")) Foundation(results / "foundation", md);
   for (const std::string& name : options.suites.empty() ? DiscoverSuites(results) : options.suites) {
     SuiteTable(results / name, name, md);
+    NotableTrialsList(results / name, name, md);
   }
   if (fs::is_directory(results / "dmp_figures")) DmpFigures(results / "dmp_figures", md);
   if (fs::is_directory(results / "motor")) Motor(results / "motor", md);

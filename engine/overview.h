@@ -19,6 +19,9 @@ struct OverviewOptions {
   std::string date;  // UTC, ISO 8601; empty: now
 };
 
+// The time now, UTC, ISO 8601 (the report's date when none is given).
+std::string NowUtc();
+
 // The suites OverviewOptions::suites defaults to.
 std::vector<std::string> DiscoverSuites(const std::filesystem::path& results);
 

@@ -152,8 +152,8 @@ std::string SuiteTableMarkdown(const Suite& suite, const std::vector<nlohmann::j
   }
   for (const SuiteCondition& c : suite.conditions) {
     if (!c.trace) continue;
-    md << "\nTrace of " << c.condition.name << ", trial 0: the ZMP against its reference, and the robot at the "
-          "key moments:\n\n";
+    md << "\nTrace of " << c.condition.name << ", trial 0 ([3-D view](" << c.condition.name
+       << "/view.html)): the ZMP against its reference, and the robot in one panel per phase:\n\n";
     for (const char* png : {"zmp_x", "zmp_y", "robot_side", "robot_front"}) {
       md << "![" << png << "](" << c.condition.name << "/" << png << ".png)\n";
     }

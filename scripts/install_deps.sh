@@ -12,6 +12,7 @@ packages=(
   libceres-dev libnlopt-dev gnuplot-nox
   libopenmpi-dev openmpi-bin
   clang-14 libclang-rt-14-dev   # make fuzz: libFuzzer and the sanitizers' runtimes
+  chromium libpng-dev           # tests only: the 3-D view rendered headless, its screenshots decoded
 )
 
 missing=()

@@ -75,6 +75,14 @@ for suite in experiments/table*.toml $(ls experiments/*.toml | grep -v '/table')
   "$kb" run "$suite" --out "results/$name" --threads 0
   suites+=("$name")
 done
+# The 3-D views of Table 3's notable trials (shortest, median, longest kick, first fall) per
+# condition, each replayed bit for bit (docs/viewer.md); REPORT.html links them.
+if [ -f results/table3/trials.csv ]; then
+  for condition in $(tail -n +2 results/table3/trials.csv | cut -d, -f1 | sort -u); do
+    "$kb" replay trial --suite experiments/table3.toml --condition "$condition" --notable \
+        --trials-csv results/table3/trials.csv > "results/table3/$condition/notable_replays.txt"
+  done
+fi
 if "$kb" dmp --help > /dev/null 2>&1; then run_experiment dmp_figures dmp_figures; fi
 if "$kb" motor delay --help > /dev/null 2>&1; then run_experiment motor motor_experiments; fi
 # The kick with the identified motor model: Table 3's DMP left kick whose ZMP estimator uses

@@ -26,7 +26,9 @@ kickbench_test_folder(kickstack kb_kickstack)
 kickbench_test_folder(harness kb_harness)
 kickbench_test_folder(engine kb_engine)
 kickbench_test_folder(battery kb_battery)
-kickbench_test_folder(apps kb_harness kb_stats nlohmann_json::nlohmann_json)
+# libpng: the view test decodes Chromium's screenshots (tests/apps/view_cli_test.cc).
+find_package(PNG REQUIRED)
+kickbench_test_folder(apps kb_harness kb_stats nlohmann_json::nlohmann_json PNG::PNG)
 
 # The command-line tests run the real binary; the MPI ones (mpi_cli_test.cc) with mpirun when
 # the build has MPI, and skip otherwise.

@@ -1,0 +1,236 @@
+#include "engine/view.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/files.h"
+#include "robot_model/kinematics.h"
+#include "stats/csv_table.h"
+
+namespace kickbench::engine {
+namespace {
+
+// Rounded for the page: `digits` decimals (the page draws and plots; 0.1 mm and 0.01 deg are
+// below what it can show).
+double Round(double v, double scale) { return std::round(v * scale) / scale; }
+
+// Pose as 7 integers: position in 0.1 mm, unit quaternion (w, x, y, z) times 10^4.
+void AppendPose(const Eigen::Isometry3d& X, nlohmann::json* out) {
+  const Eigen::Quaterniond q(X.rotation());
+  for (int i = 0; i < 3; ++i) out->push_back(static_cast<long>(std::lround(X.translation()[i] * 1e4)));
+  for (double c : {q.w(), q.x(), q.y(), q.z()}) out->push_back(static_cast<long>(std::lround(c * 1e4)));
+}
+
+nlohmann::json PoseJson(const Eigen::Isometry3d& X) {
+  nlohmann::json a = nlohmann::json::array();
+  const Eigen::Quaterniond q(X.rotation());
+  for (int i = 0; i < 3; ++i) a.push_back(Round(X.translation()[i], 1e6));
+  for (double c : {q.w(), q.x(), q.y(), q.z()}) a.push_back(Round(c, 1e6));
+  return a;
+}
+
+const char* ShapeType(robot_model::CollisionShape::Type t) {
+  switch (t) {
+    case robot_model::CollisionShape::Type::kBox: return "box";
+    case robot_model::CollisionShape::Type::kSphere: return "sphere";
+    case robot_model::CollisionShape::Type::kCylinder: return "cylinder";
+  }
+  return "?";
+}
+
+// The JSON string safe inside a <script> element.
+std::string ScriptSafe(std::string json) {
+  std::string out;
+  out.reserve(json.size());
+  for (size_t i = 0; i < json.size(); ++i) {
+    if (json[i] == '<' && i + 1 < json.size() && json[i + 1] == '/') {
+      out += "<\\/";
+      ++i;
+    } else {
+      out += json[i];
+    }
+  }
+  return out;
+}
+
+std::string HtmlEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string TraceViewHtml(const robot_model::RobotModel& model, const std::string& trace_csv,
+                          const std::string& source, const ViewInfo& info) {
+  const stats::CsvTable table = stats::CsvTable::Parse(trace_csv, source);
+  const int n = table.num_rows();
+  if (n < 1) throw std::invalid_argument("trace " + source + ": expected at least one cycle, got none");
+  const auto col = [&](const std::string& name) { return table.NumericColumn(name); };
+  const Eigen::VectorXd t = col("t_s");
+  const int phase_col = table.ColumnIndex("phase");
+  const Eigen::MatrixXd torso = table.NumericColumns(
+      {"torso_x_m", "torso_y_m", "torso_z_m", "torso_qw", "torso_qx", "torso_qy", "torso_qz"});
+  const int nj = model.num_joints();
+  std::vector<std::string> q_names, cmd_names, meas_names;
+  for (const auto& j : model.joints()) {
+    q_names.push_back("q_" + j.name + "_rad");
+    cmd_names.push_back("cmd_" + j.name + "_rad");
+    meas_names.push_back("meas_" + j.name + "_rad");
+  }
+  const Eigen::MatrixXd q = table.NumericColumns(q_names);
+  const Eigen::MatrixXd cmd = table.NumericColumns(cmd_names);
+  const Eigen::MatrixXd meas = table.NumericColumns(meas_names);
+  const Eigen::MatrixXd ball = table.NumericColumns({"ball_x_m", "ball_y_m", "ball_z_m"});
+  const Eigen::MatrixXd zmp = table.NumericColumns({"zmp_ref_x_m", "zmp_ref_y_m", "zmp_est_x_m", "zmp_est_y_m"});
+  const Eigen::MatrixXd com = table.NumericColumns({"com_target_x_m", "com_target_y_m", "com_est_x_m", "com_est_y_m"});
+  const Eigen::MatrixXd cop = table.NumericColumns({"cop_x_m", "cop_y_m", "floor_force_N"});
+  const Eigen::VectorXd kick_foot_y = col("kick_foot_y_m");
+
+  // The links that carry a shape, and their shapes.
+  nlohmann::json shapes = nlohmann::json::array();
+  std::vector<int> drawn;
+  for (int l = 0; l < model.num_links(); ++l) {
+    const robot_model::Link& link = model.links()[l];
+    if (link.collisions.empty()) continue;
+    for (const robot_model::CollisionShape& s : link.collisions) {
+      // Only what is there: the foot's two sole boxes overlap (one touches the floor, one the
+      // ball); draw the floor's, the toe's cylinders and everything else.
+      if (s.type == robot_model::CollisionShape::Type::kBox && s.touches == robot_model::CollisionShape::Touches::kBall) continue;
+      nlohmann::json js = {{"link", static_cast<int>(drawn.size())}, {"type", ShapeType(s.type)}, {"X", PoseJson(s.X_LS)}};
+      js["size"] = {Round(s.box_size.x(), 1e6), Round(s.box_size.y(), 1e6), Round(s.box_size.z(), 1e6)};
+      js["radius"] = Round(s.radius, 1e6);
+      js["length"] = Round(s.length, 1e6);
+      js["sole"] = s.type == robot_model::CollisionShape::Type::kBox && s.touches == robot_model::CollisionShape::Touches::kFloor;
+      js["side"] = link.name.empty() ? "" : link.name.substr(0, 1);
+      shapes.push_back(js);
+    }
+    drawn.push_back(l);
+  }
+  nlohmann::json link_names = nlohmann::json::array();
+  for (int l : drawn) link_names.push_back(model.links()[l].name);
+
+  // S: the support sole at the first cycle after the start (trace figures' convention).
+  const int lsole = model.FrameIndex("LSole"), rsole = model.FrameIndex("RSole");
+  nlohmann::json poses = nlohmann::json::array();
+  nlohmann::json phases = nlohmann::json::array(), phase_of = nlohmann::json::array();
+  nlohmann::json ts = nlohmann::json::array(), ball_json = nlohmann::json::array();
+  nlohmann::json zmp_w = nlohmann::json::array(), cop_w = nlohmann::json::array();
+  nlohmann::json series = nlohmann::json::object();
+  for (const char* s : {"zmp_ref_x", "zmp_ref_y", "zmp_est_x", "zmp_est_y", "cop_x", "cop_y", "com_target_x",
+                        "com_target_y", "com_est_x", "com_est_y"}) {
+    series[s] = nlohmann::json::array();
+  }
+  nlohmann::json joints_cmd = nlohmann::json::array(), joints_meas = nlohmann::json::array(),
+                 joints_q = nlohmann::json::array();
+  bool have_s = false;
+  Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();
+  std::string support;
+  for (int r = 0; r < n; ++r) {
+    Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
+    Eigen::Quaterniond quat(torso(r, 3), torso(r, 4), torso(r, 5), torso(r, 6));
+    if (!(quat.norm() > 0.5)) {
+      throw std::invalid_argument("trace " + source + ":" + std::to_string(table.LineOfRow(r)) +
+                                  ": torso_q*: expected a unit quaternion, got norm " + std::to_string(quat.norm()));
+    }
+    X_WT.linear() = quat.normalized().toRotationMatrix();
+    X_WT.translation() = torso.row(r).head<3>().transpose();
+    const Eigen::VectorXd qr = q.row(r).transpose();
+    const std::vector<Eigen::Isometry3d> X_WL = robot_model::ComputeLinkPoses(model, qr, X_WT);
+    for (int l : drawn) AppendPose(X_WL[l], &poses);
+    const std::string& phase = table.Cell(r, phase_col);
+    int pi = -1;
+    for (size_t i = 0; i < phases.size(); ++i) {
+      if (phases[i] == phase) pi = static_cast<int>(i);
+    }
+    if (pi < 0) {
+      pi = static_cast<int>(phases.size());
+      phases.push_back(phase);
+    }
+    phase_of.push_back(pi);
+    ts.push_back(Round(t[r], 1e3));
+    for (int i = 0; i < 3; ++i) ball_json.push_back(Round(ball(r, i), 1e5));
+    if (!have_s && phase != "settle" && phase != "start") {
+      const bool left_kick = kick_foot_y[r] > 0;  // the kick foot left of the support foot
+      X_WS = robot_model::FramePose(model, X_WL, left_kick ? rsole : lsole);
+      support = left_kick ? "RSole" : "LSole";
+      have_s = true;
+    }
+    const Eigen::Isometry3d X_SW = X_WS.inverse();
+    const Eigen::Vector3d cop_s = X_SW * Eigen::Vector3d(cop(r, 0), cop(r, 1), 0);
+    const bool pressed = cop(r, 2) > 1.0;  // N: a centre of pressure only with floor contact
+    const auto mm = [](double v) { return Round(v * 1e3, 1e2); };
+    if (have_s) {
+      for (int k = 0; k < 2; ++k) {
+        const Eigen::Vector3d p = X_WS * Eigen::Vector3d(zmp(r, 2 * k), zmp(r, 2 * k + 1), 0);
+        zmp_w.push_back(Round(p.x(), 1e4));
+        zmp_w.push_back(Round(p.y(), 1e4));
+      }
+      series["zmp_ref_x"].push_back(mm(zmp(r, 0)));
+      series["zmp_ref_y"].push_back(mm(zmp(r, 1)));
+      series["zmp_est_x"].push_back(mm(zmp(r, 2)));
+      series["zmp_est_y"].push_back(mm(zmp(r, 3)));
+      series["com_target_x"].push_back(mm(com(r, 0)));
+      series["com_target_y"].push_back(mm(com(r, 1)));
+      series["com_est_x"].push_back(mm(com(r, 2)));
+      series["com_est_y"].push_back(mm(com(r, 3)));
+      series["cop_x"].push_back(pressed ? nlohmann::json(mm(cop_s.x())) : nlohmann::json(nullptr));
+      series["cop_y"].push_back(pressed ? nlohmann::json(mm(cop_s.y())) : nlohmann::json(nullptr));
+    } else {
+      for (int k = 0; k < 4; ++k) zmp_w.push_back(nullptr);
+      for (auto& [name, s] : series.items()) s.push_back(nullptr);
+    }
+    if (pressed) {
+      cop_w.push_back(Round(cop(r, 0), 1e4));
+      cop_w.push_back(Round(cop(r, 1), 1e4));
+    } else {
+      cop_w.push_back(nullptr);
+      cop_w.push_back(nullptr);
+    }
+    for (int j = 0; j < nj; ++j) {
+      joints_cmd.push_back(Round(cmd(r, j) * 180 / M_PI, 1e2));
+      joints_meas.push_back(Round(meas(r, j) * 180 / M_PI, 1e2));
+      joints_q.push_back(Round(q(r, j) * 180 / M_PI, 1e2));
+    }
+  }
+  nlohmann::json joint_names = nlohmann::json::array();
+  for (const auto& j : model.joints()) joint_names.push_back(j.name);
+  nlohmann::json facts = nlohmann::json::array();
+  for (const auto& [k, v] : info.facts) facts.push_back({k, v});
+  const nlohmann::json data = {
+      {"title", info.title},  {"facts", facts},          {"robot", model.name()},   {"t", ts},
+      {"phases", phases},     {"phase", phase_of},       {"links", link_names},     {"shapes", shapes},
+      {"poses", poses},       {"ball", ball_json},       {"ball_radius", 0.0325},   {"zmp_w", zmp_w},
+      {"cop_w", cop_w},       {"series", series},        {"support", support},      {"joints", joint_names},
+      {"cmd_deg", joints_cmd}, {"meas_deg", joints_meas}, {"q_deg", joints_q},
+  };
+  std::string html = ViewerTemplate();
+  const std::string data_marker = "/*KB_DATA*/null", title_marker = "KB_TITLE";
+  for (size_t p = html.find(title_marker); p != std::string::npos; p = html.find(title_marker, p)) {
+    const std::string escaped = HtmlEscape(info.title);
+    html.replace(p, title_marker.size(), escaped);
+    p += escaped.size();
+  }
+  const size_t at = html.find(data_marker);
+  if (at == std::string::npos) throw std::logic_error("engine/assets/viewer.html: no data marker");
+  html.replace(at, data_marker.size(), ScriptSafe(data.dump()));
+  return html;
+}
+
+void WriteTraceView(const robot_model::RobotModel& model, const std::string& trace_path,
+                    const std::string& view_path, const ViewInfo& info) {
+  const std::string csv = ReadFileOrThrow(trace_path, "trace");
+  WriteFileAtomically(view_path, TraceViewHtml(model, csv, trace_path, info));
+}
+
+}  // namespace kickbench::engine
