@@ -11,8 +11,14 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/files.cc PROPERTIES COMP
 # The MPI executor, a library of its own (engine/mpi/CMakeLists.txt).
 add_subdirectory(mpi)
 # The 3-D view's page (engine/view.h): HTML, CSS and script in one file, compiled in as a string
-# so that view.html needs nothing beside the binary; CMake reconfigures when the page changes.
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/assets/viewer.html KB_VIEWER_HTML)
-configure_file(${CMAKE_CURRENT_SOURCE_DIR}/assets/viewer_template.cc.in ${CMAKE_CURRENT_BINARY_DIR}/viewer_template.cc @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/assets/viewer.html)
-target_sources(kb_engine PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/viewer_template.cc)
+# so that view.html needs nothing beside the binary. Generated at build time (assets/embed.cmake),
+# so that editing the page rebuilds one file and does not reconfigure.
+set(KB_VIEWER_CC ${CMAKE_CURRENT_BINARY_DIR}/viewer_template.cc)
+add_custom_command(OUTPUT ${KB_VIEWER_CC}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/assets/viewer.html
+          -DTEMPLATE=${CMAKE_CURRENT_SOURCE_DIR}/assets/viewer_template.cc.in -DOUTPUT=${KB_VIEWER_CC}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/assets/embed.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/assets/viewer.html ${CMAKE_CURRENT_SOURCE_DIR}/assets/viewer_template.cc.in
+          ${CMAKE_CURRENT_SOURCE_DIR}/assets/embed.cmake
+  COMMENT "Embedding engine/assets/viewer.html")
+target_sources(kb_engine PRIVATE ${KB_VIEWER_CC})
