@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <future>
 #include <regex>
 #include <sstream>
 
@@ -24,6 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using testing::ReadAll;
+using testing::RunResult;
 
 const char* kSuite = R"([suite]
 name = "viewsuite"
@@ -79,11 +81,13 @@ class ViewCliTest : public ::testing::Test {
     fs::create_directories(dir_);
     std::ofstream(dir_ / "suite.toml") << kSuite;
     run_ = Run("run '" + (dir_ / "suite.toml").string() + "' --out '" + (dir_ / "results").string() + "' --threads 2");
-    report_ = Run("report --results '" + dir_.string() + "' --suites results");
     replay_ = Run("replay trial --suite '" + (dir_ / "suite.toml").string() + "' --condition dmp_left --trial 1 --trials-csv '" +
-                  (dir_ / "results/trials.csv").string() + "' --out '" + (dir_ / "trial1").string() + "'");
+                  (dir_ / "results/trials.csv").string() + "' --out '" + Trial1().string() + "'");
+    report_ = Run("report --results '" + dir_.string() + "' --suites results");
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
+  // Where the replayed trial goes: beside the run's condition, where the report finds it.
+  static fs::path Trial1() { return dir_ / "results/dmp_left/trial_1"; }
 
   static testing::RunResult Run(const std::string& args) {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
@@ -121,19 +125,23 @@ class ViewCliTest : public ::testing::Test {
     return nlohmann::json::parse(text, nullptr, false);
   }
 
+  void CheckReplayedRow();
+  void CheckViewInChromium(const std::string& chromium);
+  void CheckReportHtml(const std::string& chromium);
+
   static fs::path dir_;
   static testing::RunResult run_, replay_, report_;
 };
 fs::path ViewCliTest::dir_;
 testing::RunResult ViewCliTest::run_, ViewCliTest::replay_, ViewCliTest::report_;
 
-TEST_F(ViewCliTest, ReplayedTrialGivesTheRunsRowByteForByte) {
+void ViewCliTest::CheckReplayedRow() {
   ASSERT_EQ(run_.exit_code, 0) << run_.out << run_.err;
   ASSERT_EQ(replay_.exit_code, 0) << replay_.out << replay_.err;
   EXPECT_THAT(replay_.out, HasSubstr("identical to"));
   // The row, compared here independently of the command's own comparison.
   const std::string trials = ReadAll(dir_ / "results/trials.csv");
-  const std::string replayed = ReadAll(dir_ / "trial1/trial.csv");
+  const std::string replayed = ReadAll(Trial1() / "trial.csv");
   const std::string header = trials.substr(0, trials.find('\n') + 1);
   ASSERT_EQ(replayed.substr(0, header.size()), header);
   const std::string row = replayed.substr(header.size());
@@ -145,53 +153,34 @@ TEST_F(ViewCliTest, ReplayedTrialGivesTheRunsRowByteForByte) {
   }
   EXPECT_EQ(row, recorded);
   for (const char* f : {"trace.csv", "view.html", "zmp_x.png", "robot_side.png"}) {
-    EXPECT_TRUE(fs::exists(dir_ / "trial1" / f)) << f;
+    EXPECT_TRUE(fs::exists(Trial1() / f)) << f;
   }
-  // By seed: the same trial.
-  const stats::CsvTable table = stats::CsvTable::Parse(replayed, "trial.csv");
-  const std::string seed = table.Cell(0, table.ColumnIndex("seed"));
-  const testing::RunResult by_seed =
-      Run("replay trial --suite '" + (dir_ / "suite.toml").string() + "' --condition dmp_left --seed " + seed +
-          " --trials-csv '" + (dir_ / "results/trials.csv").string() + "' --out '" + (dir_ / "by_seed").string() + "'");
-  EXPECT_EQ(by_seed.exit_code, 0) << by_seed.out << by_seed.err;
-  EXPECT_EQ(ReadAll(dir_ / "by_seed/trial.csv"), replayed);
+  // The view of the replayed trial is the trace's (the run traced trial 0, not trial 1).
+  EXPECT_NE(ReadAll(Trial1() / "trace.csv"), ReadAll(dir_ / "results/dmp_left/trace.csv"));
 }
 
-TEST_F(ViewCliTest, ReplayTrialInputErrorsAreOneLineAndWriteNothing) {
-  const std::string suite = (dir_ / "suite.toml").string();
-  const std::string out = (dir_ / "bad").string();
-  for (const auto& [args, fragment] : std::vector<std::pair<std::string, std::string>>{
-           {"--condition nope --trial 0", "option --condition: expected a condition of suite"},
-           {"--condition dmp_left --trial 2", "option --trial: expected a trial index in [0, 1]"},
-           {"--condition dmp_left --seed 12345", "option --seed: expected the seed of one of the 2 trials"},
-           {"--condition dmp_left", "expected one of --trial, --seed or --notable, got none"},
-           {"--condition dmp_left --trial 0 --trials-csv /nonexistent.csv", "option --trials-csv: /nonexistent.csv"}}) {
-    const testing::RunResult r = Run("replay trial --suite '" + suite + "' " + args + " --out '" + out + "'");
-    EXPECT_EQ(r.exit_code, 2) << args << r.out << r.err;
-    EXPECT_THAT(r.err, HasSubstr(fragment)) << args;
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
-    EXPECT_FALSE(fs::exists(out)) << args;
-  }
-}
-
-TEST_F(ViewCliTest, ViewDrawsTheRobotAndTheBallInChromium) {
-  const std::string chromium = FindChromium();
-  if (chromium.empty()) GTEST_SKIP() << "no chromium installed (scripts/install_deps.sh installs it)";
+void ViewCliTest::CheckViewInChromium(const std::string& chromium) {
   ASSERT_EQ(replay_.exit_code, 0) << replay_.out << replay_.err;
-  const stats::CsvTable trial = stats::CsvTable::Parse(ReadAll(dir_ / "trial1/trial.csv"), "trial.csv");
+  const stats::CsvTable trial = stats::CsvTable::Parse(ReadAll(Trial1() / "trial.csv"), "trial.csv");
   const double contact = trial.Number(0, trial.ColumnIndex("contact_time_s"));
   ASSERT_GT(contact, 0.5);
-  const stats::CsvTable trace = stats::CsvTable::Parse(ReadAll(dir_ / "trial1/trace.csv"), "trace.csv");
+  const stats::CsvTable trace = stats::CsvTable::Parse(ReadAll(Trial1() / "trace.csv"), "trace.csv");
   const Eigen::VectorXd t = trace.NumericColumn("t_s");
   // Standing, at the first contact, and 0.4 s after it (the ball rolling away).
   const std::vector<double> times = {0.3, contact, contact + 0.4};
   std::vector<Image> shots;
   std::vector<nlohmann::json> probes;
+  // The three renderings run at once (each chromium its own profile).
+  std::vector<std::future<std::string>> doms;
   for (size_t i = 0; i < times.size(); ++i) {
     const fs::path png = dir_ / ("shot" + std::to_string(i) + ".png");
-    const std::string url = "file://" + (dir_ / "trial1/view.html").string() + "?t=" + std::to_string(times[i]);
-    const nlohmann::json probe = Probe(Render(chromium, url, png));
-    ASSERT_TRUE(probe.is_object()) << "no #kb-probe in the DOM of " << url;
+    const std::string url = "file://" + (Trial1() / "view.html").string() + "?t=" + std::to_string(times[i]);
+    doms.push_back(std::async(std::launch::async, [=] { return Render(chromium, url, png); }));
+  }
+  for (size_t i = 0; i < times.size(); ++i) {
+    const fs::path png = dir_ / ("shot" + std::to_string(i) + ".png");
+    const nlohmann::json probe = Probe(doms[i].get());
+    ASSERT_TRUE(probe.is_object()) << "no #kb-probe in the DOM at time " << times[i];
     probes.push_back(probe);
     shots.push_back(ReadPng(png));
     ASSERT_EQ(shots.back().width, 1280) << png;
@@ -265,7 +254,7 @@ TEST_F(ViewCliTest, ViewDrawsTheRobotAndTheBallInChromium) {
   EXPECT_NE(probes[0]["phase"], probes[1]["phase"]);
 }
 
-TEST_F(ViewCliTest, ReportHtmlShowsEveryFigureWithoutNetwork) {
+void ViewCliTest::CheckReportHtml(const std::string& chromium) {
   ASSERT_EQ(report_.exit_code, 0) << report_.out << report_.err;
   const std::string html = ReadAll(dir_ / "REPORT.html");
   ASSERT_FALSE(html.empty());
@@ -282,13 +271,14 @@ TEST_F(ViewCliTest, ReportHtmlShowsEveryFigureWithoutNetwork) {
     ((*it)[1] == "src" ? images : links)++;
   }
   EXPECT_GE(images, 5);  // rest positions, zmp_x, zmp_y, robot_side, robot_front
-  // The table's row links the condition's rest-position figure and its trial-0 view.
+  // The table's row links the condition's rest-position figure, its trial-0 view and the
+  // replayed trial's view.
   EXPECT_THAT(html, HasSubstr("href=\"#results/dmp_left/rest_positions.png\""));
   EXPECT_THAT(html, HasSubstr("href=\"results/dmp_left/view.html\""));
+  EXPECT_THAT(html, HasSubstr("href=\"results/dmp_left/trial_1/view.html\""));
   EXPECT_THAT(html, HasSubstr("id=\"results/dmp_left/rest_positions.png\""));
   EXPECT_THAT(html, HasSubstr("Notable trials"));
-  const std::string chromium = FindChromium();
-  if (chromium.empty()) GTEST_SKIP() << "no chromium installed (scripts/install_deps.sh installs it)";
+  if (chromium.empty()) return;
   // In the browser: every image loaded (the page with a probe script appended, in the same
   // directory so that the relative paths are the same).
   std::string probe = html;
@@ -309,6 +299,38 @@ TEST_F(ViewCliTest, ReportHtmlShowsEveryFigureWithoutNetwork) {
   EXPECT_TRUE(loaded["bad"].empty()) << loaded.dump();
   std::printf("REPORT.html: %d of %d images loaded in chromium\n", images - static_cast<int>(loaded["bad"].size()),
               loaded["total"].get<int>());
+}
+
+// One process does it all (ctest runs each test in a process of its own, so separate tests would
+// each run the suite again): the replayed row, REPORT.html, and the browser's renderings.
+TEST_F(ViewCliTest, ReplayTheViewInChromiumAndReportHtml) {
+  CheckReplayedRow();
+  const std::string chromium = FindChromium();
+  CheckReportHtml(chromium);
+  if (chromium.empty()) GTEST_SKIP() << "no chromium installed (scripts/install_deps.sh installs it)";
+  CheckViewInChromium(chromium);
+}
+
+class ReplayTrialCliTest : public testing::CliTest {};
+
+// Input errors: one line, exit 2, nothing written (no trial runs: every check comes first).
+TEST_F(ReplayTrialCliTest, InputErrorsAreOneLineAndWriteNothing) {
+  const std::string suite = Write("suite.toml", kSuite);
+  const std::string out = (dir_ / "bad").string();
+  for (const auto& [args, fragment] : std::vector<std::pair<std::string, std::string>>{
+           {"--condition nope --trial 0", "option --condition: expected a condition of suite"},
+           {"--condition dmp_left --trial 2", "option --trial: expected a trial index in [0, 1]"},
+           {"--condition dmp_left --seed 12345", "option --seed: expected the seed of one of the 2 trials"},
+           {"--condition dmp_left", "expected one of --trial, --seed or --notable, got none"},
+           {"--condition dmp_left --trial 0 --notable", "expected one of --trial, --seed or --notable, got more than one"},
+           {"--condition dmp_left --notable", "option --notable: expected a trials.csv"},
+           {"--condition dmp_left --trial 0 --trials-csv /nonexistent.csv", "option --trials-csv: /nonexistent.csv"}}) {
+    const RunResult r = Run("replay trial --suite '" + suite + "' " + args + " --out '" + out + "'");
+    EXPECT_EQ(r.exit_code, 2) << args << r.out << r.err;
+    EXPECT_THAT(r.err, HasSubstr(fragment)) << args;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
 }
 
 }  // namespace

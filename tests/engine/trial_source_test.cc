@@ -17,6 +17,7 @@
 #include "engine/gate.h"
 #include "engine/runner.h"
 #include "engine/suite.h"
+#include "engine/trial_replay.h"
 #include "robot_model/robot_model.h"
 #include "tests/robot_model/test_util.h"
 
@@ -58,6 +59,29 @@ TEST(SuiteTrialSource, RebuildsTheSpecsOfEveryCondition) {
     EXPECT_EQ(source->Fingerprint(), SuiteManifest(suite, sidecar).dump());
     EXPECT_THROW(source->Trial("no_such_condition", 0), std::invalid_argument);
   }
+}
+
+// `replay trial --seed`: the seed of each trial (as the run's specs derive it) finds that
+// trial, in mirrored conditions and those with another condition's seeds too; a seed no
+// trial has is an input error naming the option and the condition.
+TEST(TrialIndexOfSeed, FindsEveryTrialOfTheSuiteBySeed) {
+  const robot_model::RobotModel& model = robot_model::testing::DefaultModel();
+  const Suite suite = LoadSuite(KICKBENCH_SOURCE_DIR "/experiments/symmetry.toml");
+  const SuiteSetups setups(suite, model);
+  for (const SuiteCondition& sc : suite.conditions) {
+    for (int i = 0; i < suite.trials; i += 7) {
+      const uint64_t seed = setups.setup(sc.condition).Spec(sc.condition, suite.seed, i).seed;
+      EXPECT_EQ(TrialIndexOfSeed(suite, model, sc.condition.name, seed), i) << sc.condition.name;
+    }
+  }
+  try {
+    TrialIndexOfSeed(suite, model, suite.conditions[0].condition.name, 12345);
+    FAIL() << "expected an input error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("option --seed: expected the seed of one of the"));
+    EXPECT_THAT(e.what(), HasSubstr("got 12345"));
+  }
+  EXPECT_THROW(TrialIndexOfSeed(suite, model, "no_such_condition", 1), std::invalid_argument);
 }
 
 TEST(GateTrialSource, RebuildsTheCandidatesKicks) {
