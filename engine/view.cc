@@ -1,6 +1,12 @@
 #include "engine/view.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -225,6 +231,217 @@ std::string TraceViewHtml(const robot_model::RobotModel& model, const std::strin
   if (at == std::string::npos) throw std::logic_error("engine/assets/viewer.html: no data marker");
   html.replace(at, data_marker.size(), ScriptSafe(data.dump()));
   return html;
+}
+
+namespace {
+
+// A small RGB raster for the video's frames: convex polygons, discs and lines, no
+// anti-aliasing (what a video of a few megabytes needs, nothing more).
+struct Raster {
+  int w, h;
+  std::vector<unsigned char> rgb;
+  Raster(int width, int height) : w(width), h(height), rgb(static_cast<size_t>(width) * height * 3) {}
+  void Put(int x, int y, const std::array<int, 3>& c) {
+    if (x < 0 || y < 0 || x >= w || y >= h) return;
+    unsigned char* p = &rgb[(static_cast<size_t>(y) * w + x) * 3];
+    for (int i = 0; i < 3; ++i) p[i] = static_cast<unsigned char>(std::clamp(c[i], 0, 255));
+  }
+  // Fills a convex polygon (screen pixels) row by row.
+  void FillConvex(const std::vector<Eigen::Vector2d>& poly, const std::array<int, 3>& c) {
+    if (poly.size() < 3) return;
+    double y0 = 1e18, y1 = -1e18;
+    for (const auto& p : poly) y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+    for (int y = std::max(0, static_cast<int>(std::ceil(y0 - 0.5))); y <= std::min(h - 1, static_cast<int>(std::floor(y1 - 0.5))); ++y) {
+      const double yc = y + 0.5;
+      double xl = 1e18, xr = -1e18;
+      for (size_t i = 0; i < poly.size(); ++i) {
+        const Eigen::Vector2d& a = poly[i];
+        const Eigen::Vector2d& b = poly[(i + 1) % poly.size()];
+        if ((a.y() <= yc && b.y() > yc) || (b.y() <= yc && a.y() > yc)) {
+          const double x = a.x() + (yc - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
+          xl = std::min(xl, x);
+          xr = std::max(xr, x);
+        }
+      }
+      for (int x = std::max(0, static_cast<int>(std::ceil(xl - 0.5))); x <= std::min(w - 1, static_cast<int>(std::floor(xr - 0.5))); ++x) Put(x, y, c);
+    }
+  }
+  void Line(Eigen::Vector2d a, Eigen::Vector2d b, const std::array<int, 3>& c) {
+    const int n = static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff())) + 1;
+    if (n > 4 * (w + h)) return;
+    for (int i = 0; i <= n; ++i) {
+      const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / n);
+      Put(static_cast<int>(p.x()), static_cast<int>(p.y()), c);
+    }
+  }
+};
+
+std::vector<Eigen::Vector2d> Hull2d(std::vector<Eigen::Vector2d> p) {
+  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  if (p.size() < 3) return p;
+  const auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  std::vector<Eigen::Vector2d> hull(2 * p.size());
+  size_t k = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], p[i - 1]) <= 0) --k;
+    hull[k++] = p[i - 1];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+// The view's camera (viewer.html's cameraFor, follow robot): pinhole, 40 deg vertical field.
+struct Camera {
+  Eigen::Vector3d eye, f, r, u;
+  double F, cx, cy;
+  Camera(const Eigen::Vector3d& p_WTorso, int w, int h) {
+    const double az = -55 * M_PI / 180, el = 18 * M_PI / 180, dist = 1.7;
+    const Eigen::Vector3d target(p_WTorso.x() + 0.1, p_WTorso.y(), 0.22);
+    eye = target + dist * Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    f = (target - eye).normalized();
+    r = f.cross(Eigen::Vector3d::UnitZ()).normalized();
+    u = r.cross(f);
+    F = (h / 2.0) / std::tan(20 * M_PI / 180);
+    cx = w / 2.0;
+    cy = h / 2.0;
+  }
+  double Depth(const Eigen::Vector3d& p) const { return (p - eye).dot(f); }
+  Eigen::Vector2d Project(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d d = p - eye;
+    const double z = std::max(d.dot(f), 0.02);
+    return {cx + F * d.dot(r) / z, cy - F * d.dot(u) / z};
+  }
+};
+
+}  // namespace
+
+int WriteTraceVideo(const robot_model::RobotModel& model, const std::string& trace_path,
+                    const std::string& video_path, const std::string& option) {
+  const stats::CsvTable table = stats::CsvTable::Parse(ReadFileOrThrow(trace_path, "trace"), trace_path);
+  const Eigen::MatrixXd torso = table.NumericColumns(
+      {"torso_x_m", "torso_y_m", "torso_z_m", "torso_qw", "torso_qx", "torso_qy", "torso_qz"});
+  std::vector<std::string> q_names;
+  for (const auto& j : model.joints()) q_names.push_back("q_" + j.name + "_rad");
+  const Eigen::MatrixXd q = table.NumericColumns(q_names);
+  const Eigen::MatrixXd ball = table.NumericColumns({"ball_x_m", "ball_y_m", "ball_z_m"});
+  if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0) {
+    throw std::invalid_argument(option + ": expected ffmpeg on PATH to write " + video_path +
+                                " (Debian package ffmpeg), found none");
+  }
+  constexpr int kW = 640, kH = 480;
+  const std::filesystem::path final_path(video_path);
+  const std::filesystem::path partial =
+      final_path.parent_path() / ("." + final_path.stem().string() + ".partial" + final_path.extension().string());
+  if (!final_path.parent_path().empty()) std::filesystem::create_directories(final_path.parent_path());
+  const bool mp4 = final_path.extension() == ".mp4";
+  const std::string command = "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " + std::to_string(kW) + "x" +
+                              std::to_string(kH) + " -r 25 -i - " + (mp4 ? "-c:v libx264 -pix_fmt yuv420p " : "") +
+                              "'" + partial.string() + "'";
+  // A failing ffmpeg closes the pipe: its error is the exit status, not a SIGPIPE.
+  struct sigaction ignore {}, previous {};
+  ignore.sa_handler = SIG_IGN;
+  ::sigaction(SIGPIPE, &ignore, &previous);
+  FILE* pipe = ::popen(command.c_str(), "w");
+  if (pipe == nullptr) {
+    ::sigaction(SIGPIPE, &previous, nullptr);
+    throw std::invalid_argument(option + ": could not start ffmpeg for " + video_path);
+  }
+  int frames = 0;
+  for (int r = 0; r < table.num_rows(); r += 2) {
+    Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
+    X_WT.linear() = Eigen::Quaterniond(torso(r, 3), torso(r, 4), torso(r, 5), torso(r, 6)).normalized().toRotationMatrix();
+    X_WT.translation() = torso.row(r).head<3>().transpose();
+    const std::vector<Eigen::Isometry3d> X_WL = robot_model::ComputeLinkPoses(model, q.row(r).transpose(), X_WT);
+    const Camera cam(X_WT.translation(), kW, kH);
+    Raster img(kW, kH);
+    // Sky, carpet (the horizon where the floor plane meets infinity), grid.
+    for (int y = 0; y < kH; ++y) {
+      for (int x = 0; x < kW; ++x) img.Put(x, y, {int(207 + 30.0 * y / kH), int(227 + 18.0 * y / kH), 247});
+    }
+    const auto floor_quad = [&](double x0, double y0, double x1, double y1) {
+      return std::vector<Eigen::Vector3d>{{x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}};
+    };
+    for (double x = -3; x < 9; x += 0.5) {
+      for (double y = -4; y < 4; y += 0.5) {
+        std::vector<Eigen::Vector2d> poly;
+        bool front = true;
+        for (const Eigen::Vector3d& p : floor_quad(x, y, x + 0.5, y + 0.5)) {
+          front = front && cam.Depth(p) > 0.05;
+          poly.push_back(cam.Project(p));
+        }
+        if (!front) continue;
+        img.FillConvex(poly, {63, 143, 63});
+        for (size_t i = 0; i < poly.size(); ++i) img.Line(poly[i], poly[(i + 1) % poly.size()], {150, 195, 150});
+      }
+    }
+    // Support polygon: the sole boxes' lower corners within 4 mm of the floor.
+    std::vector<Eigen::Vector2d> support;
+    struct Item {
+      double depth;
+      std::vector<Eigen::Vector2d> poly;
+      std::array<int, 3> color;
+    };
+    std::vector<Item> items;
+    for (int l = 0; l < model.num_links(); ++l) {
+      const robot_model::Link& link = model.links()[l];
+      for (const robot_model::CollisionShape& s : link.collisions) {
+        if (s.type == robot_model::CollisionShape::Type::kBox && s.touches == robot_model::CollisionShape::Touches::kBall) continue;
+        const Eigen::Isometry3d X = X_WL[l] * s.X_LS;
+        std::vector<Eigen::Vector2d> pts;
+        if (s.type == robot_model::CollisionShape::Type::kSphere) {
+          const Eigen::Vector2d c = cam.Project(X.translation());
+          const double rad = cam.F * s.radius / std::max(cam.Depth(X.translation()), 0.05);
+          for (int i = 0; i < 24; ++i) pts.push_back(c + rad * Eigen::Vector2d(std::cos(2 * M_PI * i / 24), std::sin(2 * M_PI * i / 24)));
+        } else {
+          for (const Eigen::Vector3d& e : robot_model::ShapeEdgePoints(s, 16)) {
+            const Eigen::Vector3d p = X * e;
+            pts.push_back(cam.Project(p));
+            if (s.type == robot_model::CollisionShape::Type::kBox && s.touches == robot_model::CollisionShape::Touches::kFloor &&
+                p.z() < 0.004) {
+              support.push_back(cam.Project(Eigen::Vector3d(p.x(), p.y(), 0)));
+            }
+          }
+        }
+        const char side = link.name.empty() ? ' ' : link.name[0];
+        const std::array<int, 3> color = side == 'L' ? std::array<int, 3>{182, 188, 202}
+                                         : side == 'R' ? std::array<int, 3>{206, 198, 186}
+                                                       : std::array<int, 3>{212, 212, 212};
+        items.push_back({cam.Depth(X.translation()), Hull2d(pts), color});
+      }
+    }
+    const Eigen::Vector3d p_WBall = ball.row(r).transpose();
+    {
+      const Eigen::Vector2d c = cam.Project(p_WBall);
+      const double rad = cam.F * 0.0325 / std::max(cam.Depth(p_WBall), 0.05);
+      std::vector<Eigen::Vector2d> pts;
+      for (int i = 0; i < 32; ++i) pts.push_back(c + rad * Eigen::Vector2d(std::cos(2 * M_PI * i / 32), std::sin(2 * M_PI * i / 32)));
+      items.push_back({cam.Depth(p_WBall), pts, {255, 120, 0}});
+    }
+    if (support.size() >= 3) img.FillConvex(Hull2d(support), {230, 205, 40});
+    std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.depth > b.depth; });
+    for (const Item& it : items) {
+      img.FillConvex(it.poly, it.color);
+      const std::array<int, 3> edge = {it.color[0] * 6 / 10, it.color[1] * 6 / 10, it.color[2] * 6 / 10};
+      for (size_t i = 0; i < it.poly.size(); ++i) img.Line(it.poly[i], it.poly[(i + 1) % it.poly.size()], edge);
+    }
+    if (std::fwrite(img.rgb.data(), 1, img.rgb.size(), pipe) != img.rgb.size()) break;
+    ++frames;
+  }
+  const int status = ::pclose(pipe);
+  ::sigaction(SIGPIPE, &previous, nullptr);
+  if (status != 0 || frames == 0) {
+    std::filesystem::remove(partial);
+    throw std::invalid_argument(option + ": ffmpeg could not write " + video_path + " (exit status " +
+                                std::to_string(status) + ")");
+  }
+  std::filesystem::rename(partial, final_path);
+  return frames;
 }
 
 void WriteTraceView(const robot_model::RobotModel& model, const std::string& trace_path,

@@ -43,6 +43,17 @@ std::string TraceViewHtml(const robot_model::RobotModel& model, const std::strin
 void WriteTraceView(const robot_model::RobotModel& model, const std::string& trace_path,
                     const std::string& view_path, const ViewInfo& info);
 
+// A video of the trace (H.264 MP4, or any format ffmpeg picks by the file's extension, e.g.
+// .gif) for places where HTML does not render: 640 x 480, 25 frames per second at half speed
+// (every second control cycle), the view's camera (azimuth -55 deg, elevation 18 deg, 1.7 m from
+// the torso, following it), every collision shape filled as its silhouette (the convex hull of
+// its projected edge points) in depth order, the ball to scale, the carpet with its 0.5 m grid,
+// the support polygon. Needs ffmpeg on PATH (the Debian package ffmpeg): without it a
+// std::invalid_argument naming `option`. Written to a temporary file and renamed into place.
+// Returns the number of frames.
+int WriteTraceVideo(const robot_model::RobotModel& model, const std::string& trace_path,
+                    const std::string& video_path, const std::string& option);
+
 // The page template (engine/assets/viewer.html, compiled in).
 const char* ViewerTemplate();
 

@@ -13,6 +13,7 @@ packages=(
   libopenmpi-dev openmpi-bin
   clang-14 libclang-rt-14-dev   # make fuzz: libFuzzer and the sanitizers' runtimes
   chromium libpng-dev           # tests only: the 3-D view rendered headless, its screenshots decoded
+  ffmpeg                        # kickbench view --video (and its test)
 )
 
 missing=()

@@ -128,6 +128,7 @@ class ViewCliTest : public ::testing::Test {
   void CheckReplayedRow();
   void CheckViewInChromium(const std::string& chromium);
   void CheckReportHtml(const std::string& chromium);
+  void CheckVideo();
 
   static fs::path dir_;
   static testing::RunResult run_, replay_, report_;
@@ -301,12 +302,55 @@ void ViewCliTest::CheckReportHtml(const std::string& chromium) {
               loaded["total"].get<int>());
 }
 
+// The video (`view --video`, ffmpeg): the frames it says, decoded back by ffmpeg, and the first
+// and a late frame differ (the robot has kicked, the ball rolled).
+void ViewCliTest::CheckVideo() {
+  const fs::path mp4 = dir_ / "video/trial_1.mp4";
+  const RunResult r = Run("view '" + (Trial1() / "trace.csv").string() + "' --no-html --video '" + mp4.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(\((\d+) frames)"))) << r.out;
+  const int frames = std::stoi(m[1]);
+  const int rows = stats::CsvTable::Parse(ReadAll(Trial1() / "trace.csv"), "trace.csv").num_rows();
+  EXPECT_EQ(frames, (rows + 1) / 2);
+  const fs::path count = dir_ / "video/count.txt";
+  ASSERT_EQ(std::system(("ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames "
+                         "-of csv=p=0 '" + mp4.string() + "' > '" + count.string() + "'").c_str()), 0);
+  EXPECT_EQ(std::stoi(ReadAll(count)), frames);
+  for (const int n : {0, frames - 1}) {
+    ASSERT_EQ(std::system(("ffmpeg -v error -y -i '" + mp4.string() + "' -vf 'select=eq(n\\," + std::to_string(n) +
+                           ")' -vframes 1 '" + (dir_ / ("video/frame" + std::to_string(n) + ".png")).string() + "'").c_str()),
+              0);
+  }
+  const Image first = ReadPng(dir_ / "video/frame0.png");
+  const Image last = ReadPng(dir_ / ("video/frame" + std::to_string(frames - 1) + ".png"));
+  ASSERT_EQ(first.width, 640);
+  ASSERT_EQ(last.width, 640);
+  int differ = 0, orange = 0;
+  for (int y = 0; y < first.height; ++y) {
+    for (int x = 0; x < first.width; ++x) {
+      const unsigned char *p = first.At(x, y), *q = last.At(x, y);
+      if (std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) > 30) ++differ;
+      if (p[0] > 200 && p[1] > 70 && p[1] < 170 && p[2] < 70) ++orange;  // the ball in the first frame
+    }
+  }
+  std::printf("video: %d frames, %d of %d pixels differ between the first and the last, %d ball pixels in the first\n",
+              frames, differ, first.width * first.height, orange);
+  EXPECT_GT(differ, first.width * first.height / 200);
+  EXPECT_GT(orange, 50);
+}
+
 // One process does it all (ctest runs each test in a process of its own, so separate tests would
 // each run the suite again): the replayed row, REPORT.html, and the browser's renderings.
 TEST_F(ViewCliTest, ReplayTheViewInChromiumAndReportHtml) {
   CheckReplayedRow();
   const std::string chromium = FindChromium();
   CheckReportHtml(chromium);
+  if (std::system("command -v ffmpeg > /dev/null 2>&1") == 0) {
+    CheckVideo();
+  } else {
+    std::printf("no ffmpeg: the video is not checked (scripts/install_deps.sh installs it)\n");
+  }
   if (chromium.empty()) GTEST_SKIP() << "no chromium installed (scripts/install_deps.sh installs it)";
   CheckViewInChromium(chromium);
 }
