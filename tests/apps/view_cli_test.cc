@@ -346,8 +346,10 @@ TEST_F(ViewCliTest, ReplayTheViewInChromiumAndReportHtml) {
   CheckReplayedRow();
   const std::string chromium = FindChromium();
   CheckReportHtml(chromium);
+  // The video beside the browser's renderings (its future waits for it however the test ends).
+  std::future<void> video;
   if (std::system("command -v ffmpeg > /dev/null 2>&1") == 0) {
-    CheckVideo();
+    video = std::async(std::launch::async, [this] { CheckVideo(); });
   } else {
     std::printf("no ffmpeg: the video is not checked (scripts/install_deps.sh installs it)\n");
   }
