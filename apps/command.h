@@ -74,6 +74,7 @@ void RegisterStatsCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterDmpCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterMotorCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterKickCommand(CLI::App& app, CommandRegistry& registry);
+void RegisterKmcCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterRunCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterReportCommand(CLI::App& app, CommandRegistry& registry);
 void RegisterCompareCommand(CLI::App& app, CommandRegistry& registry);

@@ -29,6 +29,7 @@ int RunCommandLine(int argc, char** argv, bool run_command) {
   RegisterRobotCommand(app, registry);
   RegisterSimCommand(app, registry);
   RegisterKickCommand(app, registry);
+  RegisterKmcCommand(app, registry);
   RegisterRunCommand(app, registry);
   RegisterStatsCommand(app, registry);
   RegisterMotorCommand(app, registry);

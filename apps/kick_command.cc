@@ -51,6 +51,9 @@ struct KickOptions {
   std::string name;  // condition name (seeds); default <kick>_<leg>
   std::vector<std::string> engine;  // NAME=VALUE kick-engine parameters
   std::string keyframe_file;
+  std::string kick_file;     // --kick kmc: the .kmc file
+  std::string kmc_balance = "file_pid";
+  std::string kmc_clock = "bhuman";
   std::string demonstration_file;
   std::string motor_model_file;
   std::string effects_file;
@@ -92,6 +95,10 @@ engine::KickCondition KickConditionOf(const KickOptions& o) {
                                 std::to_string(o.trials) + ", got " + std::to_string(o.trace_trial));
   }
   for (const std::string& a : o.engine) engine::SetEngineParam("--engine", a, &condition.engine);
+  condition.kick_file = o.kick_file;
+  condition.kmc.balance = engine::ParseKmcBalance("option --kmc-balance", o.kmc_balance);
+  condition.kmc.clock = engine::ParseKmcClock("option --kmc-clock", o.kmc_clock);
+  engine::CheckKickFile(condition, "option --kick-file");  // the .kmc file read before anything runs
   if (!o.keyframe_file.empty()) {
     ReadFileOrThrow(o.keyframe_file, "option --keyframe-file:");
     condition.keyframe_file = o.keyframe_file;
@@ -182,7 +189,18 @@ int RunKick(const KickOptions& o) {
 void RegisterKickCommand(CLI::App& app, CommandRegistry& registry) {
   auto o = std::make_shared<KickOptions>();
   CLI::App* kick = app.add_subcommand("kick", "Run one condition of kicks on the simulated NAO (trials in parallel)");
-  kick->add_option("--kick", o->kick, "keyframe (the reference kick) or dmp (its DMP imitation)")->capture_default_str();
+  kick->add_option("--kick", o->kick,
+                   "keyframe (the reference kick), dmp (its DMP imitation) or kmc (a B-Human KickEngine file, --kick-file)")
+      ->capture_default_str();
+  kick->add_option("--kick-file", o->kick_file, "The B-Human KickEngine motion file (.kmc) of --kick kmc (docs/kmc.md)");
+  kick->add_option("--kmc-balance", o->kmc_balance,
+                   "Balance of a .kmc kick: file_pid (the file's own CoM PID gains, as B-Human runs them) or preview "
+                   "(the project's LQR preview controller and whole-body balance)")
+      ->capture_default_str();
+  kick->add_option("--kmc-clock", o->kmc_clock,
+                   "Phase clock of a .kmc kick: bhuman (B-Human's: a phase ends at the first cycle past its duration) "
+                   "or continuous (phase k spans its stated time)")
+      ->capture_default_str();
   kick->add_option("--leg", o->leg, "Kicking leg: left or right")->capture_default_str();
   kick->add_option("--trials", o->trials, "Number of kicks")->capture_default_str();
   kick->add_option("--seed", o->seed, "Suite seed (trial seeds are derived from it)")

@@ -59,7 +59,30 @@ void SetEngineParam(const std::string& option, const std::string& assignment, ki
 kickstack::KickType ParseKickType(const std::string& option, const std::string& value) {
   if (value == "dmp") return kickstack::KickType::kDmp;
   if (value == "keyframe") return kickstack::KickType::kKeyframe;
-  throw std::invalid_argument(option + ": expected keyframe or dmp, got " + text::Quote(value));
+  if (value == "kmc") return kickstack::KickType::kKmc;
+  throw std::invalid_argument(option + ": expected keyframe, dmp or kmc, got " + text::Quote(value));
+}
+
+kickstack::KmcBalance ParseKmcBalance(const std::string& option, const std::string& value) {
+  if (value == "file_pid") return kickstack::KmcBalance::kFilePid;
+  if (value == "preview") return kickstack::KmcBalance::kPreview;
+  throw std::invalid_argument(option + ": expected file_pid or preview, got " + text::Quote(value));
+}
+
+kickstack::KmcPhaseClock::Mode ParseKmcClock(const std::string& option, const std::string& value) {
+  if (value == "bhuman") return kickstack::KmcPhaseClock::Mode::kBHuman;
+  if (value == "continuous") return kickstack::KmcPhaseClock::Mode::kContinuous;
+  throw std::invalid_argument(option + ": expected bhuman or continuous, got " + text::Quote(value));
+}
+
+void CheckKickFile(const KickCondition& c, const std::string& where) {
+  if (c.kick == kickstack::KickType::kKmc) {
+    if (c.kick_file.empty()) throw std::invalid_argument(where + ": kick kmc expects a kick file (.kmc), got none");
+    kickstack::LoadKmc(c.kick_file);  // its own one-line errors
+  } else if (!c.kick_file.empty()) {
+    throw std::invalid_argument(where + ": a kick file is for kick kmc, got kick " +
+                                std::string(kickstack::KickTypeName(c.kick)));
+  }
 }
 
 robot_model::Side ParseLeg(const std::string& option, const std::string& value) {
@@ -101,9 +124,19 @@ std::shared_ptr<const kickstack::KickEngineResources> KickSetup::Resources(const
   return variants_.back().resources;
 }
 
+std::shared_ptr<const kickstack::KmcKickResources> KickSetup::KmcResources(const KickCondition& c) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (const KmcVariant& v : kmc_variants_) {
+    if (v.file == c.kick_file && v.params == c.kmc) return v.resources;
+  }
+  kmc_variants_.push_back({c.kick_file, c.kmc,
+                           kickstack::KmcKickResources::Create(model_, kickstack::LoadKmc(c.kick_file), c.kmc)});
+  return kmc_variants_.back().resources;
+}
+
 namespace {
 
-harness::TrialSpec MakeSpec(const kickstack::KickEngineResources& resources, const KickCondition& c,
+harness::TrialSpec MakeSpec(const Eigen::Vector2d& p_WBallNominal, const KickCondition& c,
                             const harness::WorldConfig& world, uint64_t suite_seed, int index) {
   harness::TrialSpec s;
   s.condition = c.name;
@@ -111,7 +144,7 @@ harness::TrialSpec MakeSpec(const kickstack::KickEngineResources& resources, con
   const std::string& seed_name = !c.mirror_of.empty() ? c.mirror_of : (!c.seeds_of.empty() ? c.seeds_of : c.name);
   s.seed = harness::TrialSeed(suite_seed, seed_name, index);
   s.mirrored = !c.mirror_of.empty();
-  s.p_WBall = resources.NominalBall(c.leg) + c.ball_offset;
+  s.p_WBall = p_WBallNominal + c.ball_offset;
   s.kick_direction = 0.0;
   s.perturbations = c.perturbations;
   s.world = world;
@@ -133,19 +166,30 @@ harness::WorldConfig ConditionWorld(const KickCondition& c, const robot_model::R
   return world;
 }
 
+Eigen::Vector2d KickSetup::NominalBall(const KickCondition& c) const {
+  if (c.kick == kickstack::KickType::kKmc) return kickstack::KmcNominalBall(*KmcResources(c), c.leg);
+  return Resources(c)->NominalBall(c.leg);
+}
+
 harness::TrialSpec KickSetup::Spec(const KickCondition& c, uint64_t suite_seed, int index) const {
-  return MakeSpec(*Resources(c), c, ConditionWorld(c, model_), suite_seed, index);
+  return MakeSpec(NominalBall(c), c, ConditionWorld(c, model_), suite_seed, index);
 }
 
 std::vector<harness::TrialSpec> KickSetup::Specs(const KickCondition& c, uint64_t suite_seed, int trials) const {
-  const auto resources = Resources(c);
+  const Eigen::Vector2d ball = NominalBall(c);
   std::vector<harness::TrialSpec> specs;
   const harness::WorldConfig world = ConditionWorld(c, model_);
-  for (int i = 0; i < trials; ++i) specs.push_back(MakeSpec(*resources, c, world, suite_seed, i));
+  for (int i = 0; i < trials; ++i) specs.push_back(MakeSpec(ball, c, world, suite_seed, i));
   return specs;
 }
 
 harness::ControllerFactory KickSetup::Factory(const KickCondition& c) const {
+  if (c.kick == kickstack::KickType::kKmc) {
+    auto kmc = KmcResources(c);
+    return [kmc, leg = c.leg](const robot_model::RobotModel&, const harness::TrialSpec&, const harness::TrialContext&) {
+      return std::make_unique<kickstack::KmcKick>(kmc, leg);
+    };
+  }
   auto resources = Resources(c);
   return [resources, c](const robot_model::RobotModel&, const harness::TrialSpec&,
                         const harness::TrialContext& context) {

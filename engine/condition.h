@@ -14,6 +14,7 @@
 #include "engine/executor.h"
 #include "harness/trial.h"
 #include "kickstack/kick_engine.h"
+#include "kickstack/kmc_kick.h"
 #include "robot_model/robot_model.h"
 
 namespace kickbench::engine {
@@ -32,6 +33,10 @@ struct KickCondition {
   // The kick-foot trajectory the DMP kick imitates (engine/demonstration_file.h; empty: the
   // key-frame kick's, kickstack::DefaultDmpDemonstration).
   std::string demonstration_file;
+  // kick = kmc: the B-Human KickEngine motion file (.kmc, kickstack/kmc_motion.h) and how it is
+  // played (its own PID or the project's preview balance; B-Human's or a continuous clock).
+  std::string kick_file;
+  kickstack::KmcKickParams kmc;
   std::string robot_sidecar;           // another robot (empty: the run's robot)
   // The ZMP estimator's PT2 motor model from a file ([pt2.<joint>] tables, e.g. `kickbench
   // motor fit --out`; empty: the PT2 model equivalent to the plant's own servos).
@@ -66,6 +71,11 @@ bool IsValidConditionName(const std::string& name);
 void SetEngineParam(const std::string& option, const std::string& assignment, kickstack::KickEngineParams* params);
 
 kickstack::KickType ParseKickType(const std::string& option, const std::string& value);
+kickstack::KmcBalance ParseKmcBalance(const std::string& option, const std::string& value);
+kickstack::KmcPhaseClock::Mode ParseKmcClock(const std::string& option, const std::string& value);
+// The checks of a condition's kick settings: kick = kmc needs a kick_file (which must read),
+// another kick none; std::invalid_argument naming `where` (an option or a suite key).
+void CheckKickFile(const KickCondition& c, const std::string& where);
 robot_model::Side ParseLeg(const std::string& option, const std::string& value);
 
 // The shared, immutable part: the model and the kick engine's resources (those of the
@@ -78,11 +88,16 @@ class KickSetup {
   harness::TrialSpec Spec(const KickCondition& c, uint64_t suite_seed, int index) const;
   // Trials 0 .. trials-1 of `c`.
   std::vector<harness::TrialSpec> Specs(const KickCondition& c, uint64_t suite_seed, int trials) const;
+  // The nominal ball of `c` (frame W): the kick engine's (NominalBall) or the .kmc kick's
+  // (kickstack::KmcNominalBall).
+  Eigen::Vector2d NominalBall(const KickCondition& c) const;
   // The kick controller of `c` for each trial (the engine resources are built once here).
   harness::ControllerFactory Factory(const KickCondition& c) const;
   // The kick engine's resources for `c`: built once per distinct variant (engine parameters,
   // key-frame, demonstration and motor-model files) and kept; thread-safe.
   std::shared_ptr<const kickstack::KickEngineResources> Resources(const KickCondition& c) const;
+  // The .kmc kick's resources for `c` (kick = kmc): built once per file and settings.
+  std::shared_ptr<const kickstack::KmcKickResources> KmcResources(const KickCondition& c) const;
   const robot_model::RobotModel& model() const { return model_; }
 
  private:
@@ -95,6 +110,12 @@ class KickSetup {
   std::shared_ptr<const kickstack::KickEngineResources> resources_;  // the defaults'
   mutable std::mutex mutex_;
   mutable std::vector<Variant> variants_;
+  struct KmcVariant {
+    std::string file;
+    kickstack::KmcKickParams params;
+    std::shared_ptr<const kickstack::KmcKickResources> resources;
+  };
+  mutable std::vector<KmcVariant> kmc_variants_;
 };
 
 // Runs `trials` kicks of `c` (trial seeds from `suite_seed`) with `executor`; `progress(done)`

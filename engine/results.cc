@@ -59,6 +59,13 @@ nlohmann::json VariantJson(const KickCondition& c) {
   }
   nlohmann::json j = {{"engine", engine}, {"world", WorldContext(c.world)}};
   if (!c.keyframe_file.empty()) j["keyframe_file"] = c.keyframe_file;
+  if (c.kick == kickstack::KickType::kKmc) {
+    // The .kmc kick's file and how it was played (docs/kmc.md): the balance (the file's own PID
+    // gains as B-Human runs them, or the project's preview controller) and the phase clock.
+    j["kmc"] = {{"kick_file", c.kick_file},
+                {"balance", kickstack::KmcBalanceName(c.kmc.balance)},
+                {"clock", kickstack::KmcPhaseClockName(c.kmc.clock)}};
+  }
   if (!c.demonstration_file.empty()) j["demonstration_file"] = c.demonstration_file;
   if (!c.robot_sidecar.empty()) j["robot"] = c.robot_sidecar;
   if (!c.motor_model_file.empty()) j["motor_model_file"] = c.motor_model_file;

@@ -85,6 +85,7 @@ SuiteSetups::SuiteSetups(const Suite& suite, const robot_model::RobotModel& mode
       setups_[robots_[c.robot_sidecar].get()] = std::make_unique<KickSetup>(*robots_[c.robot_sidecar]);
     }
     setup(c).Resources(c);      // loads the key-frame file, builds the engine
+    if (c.kick == kickstack::KickType::kKmc) setup(c).KmcResources(c);  // the .kmc kick's
     ConditionWorld(c, this->model(c));  // the effects' joints exist in the model
   }
 }

@@ -18,6 +18,7 @@
 #include "engine/files.h"
 #include "engine/world_settings.h"
 #include "kickstack/kick_engine.h"
+#include "kickstack/kmc_motion.h"
 #include "robot_model/toml_reader.h"
 
 #include "text/echo.h"
@@ -66,6 +67,9 @@ struct Settings {
   std::optional<bool> sensor_noise;
   std::map<std::string, std::variant<double, int, bool>> engine;  // by parameter name
   std::optional<std::string> keyframe_file;  // resolved against the suite's directory
+  std::optional<std::string> kick_file;      // the .kmc file of kick = "kmc", resolved likewise
+  std::optional<kickstack::KmcBalance> kmc_balance;
+  std::optional<kickstack::KmcPhaseClock::Mode> kmc_clock;
   std::optional<std::string> demonstration_file;  // resolved likewise
   std::optional<std::string> robot;          // sidecar, resolved likewise
   std::optional<std::string> motor_model_file;  // PT2 tables, resolved likewise
@@ -79,7 +83,8 @@ struct Settings {
 
 const std::set<std::string> kSettingKeys = {"kick",  "leg",   "ball_offset_mm", "speed_fraction", "trace",
                                             "perturbations", "engine", "world", "keyframe_file", "robot",
-                                            "motor_model_file", "demonstration_file", "effects"};
+                                            "motor_model_file", "demonstration_file", "effects",
+                                            "kick_file", "kmc_balance", "kmc_clock"};
 
 // A path in a suite, relative to the suite file's directory; it must be a readable file.
 std::string SuitePath(const TomlTableReader& t, const std::string& key, const std::string& source) {
@@ -157,7 +162,14 @@ Settings ReadSettings(const TomlTableReader& t, const std::string& source) {
   if (t.Has("robot")) s.robot = SuitePath(t, "robot", source);
   if (t.Has("motor_model_file")) s.motor_model_file = SuitePath(t, "motor_model_file", source);
   if (t.Has("effects")) s.effects = SuitePath(t, "effects", source);
-  if (t.Has("kick")) s.kick = ParseKickType(t.Dotted("kick"), t.Choice("kick", {"keyframe", "dmp"}));
+  if (t.Has("kick")) s.kick = ParseKickType(t.Dotted("kick"), t.Choice("kick", {"keyframe", "dmp", "kmc"}));
+  if (t.Has("kick_file")) s.kick_file = SuitePath(t, "kick_file", source);
+  if (t.Has("kmc_balance")) {
+    s.kmc_balance = ParseKmcBalance(t.Dotted("kmc_balance"), t.Choice("kmc_balance", {"file_pid", "preview"}));
+  }
+  if (t.Has("kmc_clock")) {
+    s.kmc_clock = ParseKmcClock(t.Dotted("kmc_clock"), t.Choice("kmc_clock", {"bhuman", "continuous"}));
+  }
   if (t.Has("leg")) s.leg = ParseLeg(t.Dotted("leg"), t.Choice("leg", {"left", "right"}));
   if (t.Has("ball_offset_mm")) {
     const std::vector<double> v = t.Numbers("ball_offset_mm", 2);
@@ -293,7 +305,7 @@ Suite ParseSuite(const std::string& text, const std::string& source) {
     if (!names.insert(sc.condition.name).second) c.Fail("name", "a name not used by another condition");
     sc.label = c.Has("label") ? c.String("label") : sc.condition.name;
     const Settings own = ReadSettings(c, source);
-    if (!own.kick && !defaults.kick) c.Fail("kick", "\"keyframe\" or \"dmp\" (here or in [defaults])");
+    if (!own.kick && !defaults.kick) c.Fail("kick", "\"keyframe\", \"dmp\" or \"kmc\" (here or in [defaults])");
     if (!own.leg && !defaults.leg) c.Fail("leg", "\"left\" or \"right\" (here or in [defaults])");
     sc.condition.kick = Pick(own.kick, defaults.kick, kickstack::KickType::kDmp);
     sc.condition.leg = Pick(own.leg, defaults.leg, robot_model::Side::kLeft);
@@ -303,6 +315,16 @@ Suite ParseSuite(const std::string& text, const std::string& source) {
     sc.condition.engine = ResolveEngine(own, defaults);
     sc.condition.world = ResolveWorldSettings(own, defaults);
     sc.condition.keyframe_file = Pick(own.keyframe_file, defaults.keyframe_file, std::string());
+    sc.condition.kick_file = Pick(own.kick_file, defaults.kick_file, std::string());
+    sc.condition.kmc.balance = Pick(own.kmc_balance, defaults.kmc_balance, kickstack::KmcBalance::kFilePid);
+    sc.condition.kmc.clock = Pick(own.kmc_clock, defaults.kmc_clock, kickstack::KmcPhaseClock::Mode::kBHuman);
+    if (sc.condition.kick == kickstack::KickType::kKmc) {
+      if (sc.condition.kick_file.empty()) c.Fail("kick_file", "a .kmc file for kick \"kmc\" (here or in [defaults])");
+      kickstack::LoadKmc(sc.condition.kick_file);  // the file's own one-line errors, before anything runs
+    } else if (own.kick_file || own.kmc_balance || own.kmc_clock) {
+      c.Fail(own.kick_file ? "kick_file" : own.kmc_balance ? "kmc_balance" : "kmc_clock", "no .kmc setting for kick \"" +
+             std::string(kickstack::KickTypeName(sc.condition.kick)) + "\" (they are for kick \"kmc\")", "one");
+    }
     sc.condition.demonstration_file = Pick(own.demonstration_file, defaults.demonstration_file, std::string());
     sc.condition.robot_sidecar = Pick(own.robot, defaults.robot, std::string());
     sc.condition.motor_model_file = Pick(own.motor_model_file, defaults.motor_model_file, std::string());

@@ -8,6 +8,7 @@
 
 #include "engine/files.h"
 #include "kickstack/kick_engine.h"
+#include "kickstack/kmc_kick.h"
 #include "plotting/figure.h"
 #include "robot_model/kinematics.h"
 #include "stats/csv_writer.h"
@@ -252,8 +253,10 @@ harness::TrialOutcome WriteKickTrace(const robot_model::RobotModel& model, const
   const harness::TrialObserver observer = [&](const harness::SimWorld& world, const kickstack::Controller& ctrl,
                                               const harness::SensorReading& reading,
                                               const Eigen::VectorXd& command) {
-    const auto& engine = dynamic_cast<const kickstack::KickEngine&>(ctrl);
-    const kickstack::KickEngineTrace& t = engine.trace();
+    // The kick engine's trace, or the .kmc kick's (the same fields, docs/kmc.md).
+    const auto* kmc = dynamic_cast<const kickstack::KmcKick*>(&ctrl);
+    const kickstack::KickEngineTrace& t =
+        kmc ? kmc->trace() : dynamic_cast<const kickstack::KickEngine&>(ctrl).trace();
     // The kick sole as simulated (Bullet), in the current support-sole frame S.
     const auto X_WLink = world.LinkPosesFromBullet();
     const bool left_kick = c.leg == robot_model::Side::kLeft;

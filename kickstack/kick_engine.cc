@@ -71,7 +71,9 @@ Eigen::VectorXd PacedStep(const robot_model::RobotModel& model, const Eigen::Vec
   return q;
 }
 
-const char* KickTypeName(KickType type) { return type == KickType::kDmp ? "dmp" : "keyframe"; }
+const char* KickTypeName(KickType type) {
+  return type == KickType::kDmp ? "dmp" : type == KickType::kKmc ? "kmc" : "keyframe";
+}
 
 const std::vector<KickEngineParamField>& KickEngineParamFields() {
   using P = KickEngineParams;
@@ -164,6 +166,7 @@ KickEngine::KickEngine(std::shared_ptr<const KickEngineResources> resources, con
       support_(request.kick_leg == Side::kLeft ? Side::kRight : Side::kLeft),
       mirror_(request.kick_leg == Side::kLeft ? 1.0 : -1.0),
       estimator_(*res_->model, res_->estimator) {
+  if (request.type == KickType::kKmc) throw std::invalid_argument("kick engine: a .kmc kick is played by KmcKick");
   if (!(request.speed_fraction > 0) || request.speed_fraction > 2) {
     throw std::invalid_argument("kick request: speed fraction must be in (0, 2], got " +
                                 std::to_string(request.speed_fraction));

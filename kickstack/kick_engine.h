@@ -60,8 +60,10 @@
 
 namespace kickbench::kickstack {
 
-enum class KickType { kKeyframe, kDmp };
-const char* KickTypeName(KickType type);  // "keyframe" / "dmp"
+// kKmc: a B-Human KickEngine motion file, played by KmcKick (kickstack/kmc_kick.h), not by
+// the KickEngine below.
+enum class KickType { kKeyframe, kDmp, kKmc };
+const char* KickTypeName(KickType type);  // "keyframe" / "dmp" / "kmc"
 
 struct KickEngineParams {
   double settle_duration_s = 0.5;       // the initial pose is held first (the robot settles)

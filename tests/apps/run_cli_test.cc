@@ -84,7 +84,7 @@ TEST_F(RunCliTest, RejectsBadSuitesWithOneLineAndWritesNothing) {
       {"[suite]\nname = \"small\"\ntrials = -3\nseed = 5\n" + condition,
        {":3: key 'suite.trials'", "expected an integer in [1, 100000]", "got integer -3"}},
       {std::string(kSuiteHead) + "[[conditions]]\nname = \"a\"\nkick = \"side\"\nleg = \"left\"\n",
-       {"key 'conditions[0].kick'", "expected \"keyframe\" or \"dmp\"", "got string 'side'"}},
+       {"key 'conditions[0].kick'", "expected \"keyframe\", \"dmp\" or \"kmc\"", "got string 'side'"}},
       {std::string(kSuiteHead) + condition + "[conditions.perturbations]\nball_placement_mm = { gaussian = { sd = -1 } }\n",
        {"key 'conditions[0].perturbations.ball_placement_mm.gaussian.sd'", "expected a number >= 0", "got integer -1"}},
       {std::string(kSuiteHead) + "[[conditions]]\nname = \"a\"\nkick = \"dmp\"\n",
