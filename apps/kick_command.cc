@@ -54,6 +54,7 @@ struct KickOptions {
   std::string kick_file;     // --kick kmc: the .kmc file
   std::string kmc_balance = "file_pid";
   std::string kmc_clock = "bhuman";
+  std::string kmc_kick_point = "file";
   std::string demonstration_file;
   std::string motor_model_file;
   std::string effects_file;
@@ -98,6 +99,10 @@ engine::KickCondition KickConditionOf(const KickOptions& o) {
   condition.kick_file = o.kick_file;
   condition.kmc.balance = engine::ParseKmcBalance("option --kmc-balance", o.kmc_balance);
   condition.kmc.clock = engine::ParseKmcClock("option --kmc-clock", o.kmc_clock);
+  if (o.kmc_kick_point != "file" && o.kmc_kick_point != "ball") {
+    throw std::invalid_argument("option --kmc-kick-point: expected file or ball, got " + text::Quote(o.kmc_kick_point));
+  }
+  condition.kmc.ball_kick_point = o.kmc_kick_point == "ball";
   engine::CheckKickFile(condition, "option --kick-file");  // the .kmc file read before anything runs
   if (!o.keyframe_file.empty()) {
     ReadFileOrThrow(o.keyframe_file, "option --keyframe-file:");
@@ -196,6 +201,10 @@ void RegisterKickCommand(CLI::App& app, CommandRegistry& registry) {
   kick->add_option("--kmc-balance", o->kmc_balance,
                    "Balance of a .kmc kick: file_pid (the file's own CoM PID gains, as B-Human runs them) or preview "
                    "(the project's LQR preview controller and whole-body balance)")
+      ->capture_default_str();
+  kick->add_option("--kmc-kick-point", o->kmc_kick_point,
+                   "Kick point of a .kmc kick: file (where the file says) or ball (the kick phase's end point set from "
+                   "the ball, as a B-Human behaviour's dynamic point)")
       ->capture_default_str();
   kick->add_option("--kmc-clock", o->kmc_clock,
                    "Phase clock of a .kmc kick: bhuman (B-Human's: a phase ends at the first cycle past its duration) "

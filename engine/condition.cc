@@ -186,8 +186,9 @@ std::vector<harness::TrialSpec> KickSetup::Specs(const KickCondition& c, uint64_
 harness::ControllerFactory KickSetup::Factory(const KickCondition& c) const {
   if (c.kick == kickstack::KickType::kKmc) {
     auto kmc = KmcResources(c);
-    return [kmc, leg = c.leg](const robot_model::RobotModel&, const harness::TrialSpec&, const harness::TrialContext&) {
-      return std::make_unique<kickstack::KmcKick>(kmc, leg);
+    return [kmc, leg = c.leg](const robot_model::RobotModel&, const harness::TrialSpec&,
+                              const harness::TrialContext& context) {
+      return std::make_unique<kickstack::KmcKick>(kmc, leg, context.p_WBall_perceived);
     };
   }
   auto resources = Resources(c);

@@ -64,7 +64,8 @@ nlohmann::json VariantJson(const KickCondition& c) {
     // gains as B-Human runs them, or the project's preview controller) and the phase clock.
     j["kmc"] = {{"kick_file", c.kick_file},
                 {"balance", kickstack::KmcBalanceName(c.kmc.balance)},
-                {"clock", kickstack::KmcPhaseClockName(c.kmc.clock)}};
+                {"clock", kickstack::KmcPhaseClockName(c.kmc.clock)},
+                {"kick_point", c.kmc.ball_kick_point ? "ball" : "file"}};
   }
   if (!c.demonstration_file.empty()) j["demonstration_file"] = c.demonstration_file;
   if (!c.robot_sidecar.empty()) j["robot"] = c.robot_sidecar;

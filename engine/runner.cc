@@ -37,6 +37,7 @@ nlohmann::json ConditionsManifest(const std::vector<const KickCondition*>& condi
   for (const KickCondition* c : conditions) {
     if (!c->robot_sidecar.empty()) dirs.push_back(fs::path(c->robot_sidecar).parent_path());
     if (!c->keyframe_file.empty()) variant_files.push_back(c->keyframe_file);
+    if (!c->kick_file.empty()) variant_files.push_back(c->kick_file);  // a .kmc kick's file
     if (!c->demonstration_file.empty()) variant_files.push_back(c->demonstration_file);
     if (!c->motor_model_file.empty()) variant_files.push_back(c->motor_model_file);
     if (!c->effects_file.empty()) variant_files.push_back(c->effects_file);

@@ -70,6 +70,7 @@ struct Settings {
   std::optional<std::string> kick_file;      // the .kmc file of kick = "kmc", resolved likewise
   std::optional<kickstack::KmcBalance> kmc_balance;
   std::optional<kickstack::KmcPhaseClock::Mode> kmc_clock;
+  std::optional<bool> kmc_ball_kick_point;
   std::optional<std::string> demonstration_file;  // resolved likewise
   std::optional<std::string> robot;          // sidecar, resolved likewise
   std::optional<std::string> motor_model_file;  // PT2 tables, resolved likewise
@@ -84,7 +85,7 @@ struct Settings {
 const std::set<std::string> kSettingKeys = {"kick",  "leg",   "ball_offset_mm", "speed_fraction", "trace",
                                             "perturbations", "engine", "world", "keyframe_file", "robot",
                                             "motor_model_file", "demonstration_file", "effects",
-                                            "kick_file", "kmc_balance", "kmc_clock"};
+                                            "kick_file", "kmc_balance", "kmc_clock", "kmc_kick_point"};
 
 // A path in a suite, relative to the suite file's directory; it must be a readable file.
 std::string SuitePath(const TomlTableReader& t, const std::string& key, const std::string& source) {
@@ -167,6 +168,7 @@ Settings ReadSettings(const TomlTableReader& t, const std::string& source) {
   if (t.Has("kmc_balance")) {
     s.kmc_balance = ParseKmcBalance(t.Dotted("kmc_balance"), t.Choice("kmc_balance", {"file_pid", "preview"}));
   }
+  if (t.Has("kmc_kick_point")) s.kmc_ball_kick_point = t.Choice("kmc_kick_point", {"file", "ball"}) == "ball";
   if (t.Has("kmc_clock")) {
     s.kmc_clock = ParseKmcClock(t.Dotted("kmc_clock"), t.Choice("kmc_clock", {"bhuman", "continuous"}));
   }
@@ -318,11 +320,13 @@ Suite ParseSuite(const std::string& text, const std::string& source) {
     sc.condition.kick_file = Pick(own.kick_file, defaults.kick_file, std::string());
     sc.condition.kmc.balance = Pick(own.kmc_balance, defaults.kmc_balance, kickstack::KmcBalance::kFilePid);
     sc.condition.kmc.clock = Pick(own.kmc_clock, defaults.kmc_clock, kickstack::KmcPhaseClock::Mode::kBHuman);
+    sc.condition.kmc.ball_kick_point = Pick(own.kmc_ball_kick_point, defaults.kmc_ball_kick_point, false);
     if (sc.condition.kick == kickstack::KickType::kKmc) {
       if (sc.condition.kick_file.empty()) c.Fail("kick_file", "a .kmc file for kick \"kmc\" (here or in [defaults])");
       kickstack::LoadKmc(sc.condition.kick_file);  // the file's own one-line errors, before anything runs
-    } else if (own.kick_file || own.kmc_balance || own.kmc_clock) {
-      c.Fail(own.kick_file ? "kick_file" : own.kmc_balance ? "kmc_balance" : "kmc_clock", "no .kmc setting for kick \"" +
+    } else if (own.kick_file || own.kmc_balance || own.kmc_clock || own.kmc_ball_kick_point) {
+      c.Fail(own.kick_file ? "kick_file" : own.kmc_balance ? "kmc_balance" : own.kmc_clock ? "kmc_clock" : "kmc_kick_point",
+             "no .kmc setting for kick \"" +
              std::string(kickstack::KickTypeName(sc.condition.kick)) + "\" (they are for kick \"kmc\")", "one");
     }
     sc.condition.demonstration_file = Pick(own.demonstration_file, defaults.demonstration_file, std::string());

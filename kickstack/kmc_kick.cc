@@ -313,8 +313,8 @@ Eigen::Vector3d KmcAutoComReference::Update(int phase, double time_in_phase_ms, 
   return ref / motion_->preview;
 }
 
-KmcKick::KmcKick(std::shared_ptr<const KmcKickResources> resources, Side kick_leg)
-    : res_(std::move(resources)), kick_leg_(kick_leg) {
+KmcKick::KmcKick(std::shared_ptr<const KmcKickResources> resources, Side kick_leg, const Eigen::Vector2d& p_WBall)
+    : res_(std::move(resources)), kick_leg_(kick_leg), p_WBall_(p_WBall) {
   mirrored_ = (kick_leg == Side::kLeft) != res_->motion.KicksWithLeftFoot();
 }
 
@@ -343,6 +343,31 @@ void KmcKick::Start(const ControllerInput& input) {
   trajectory_ = std::make_unique<KmcTrajectory>(res_->motion, origins);
   clock_ = std::make_unique<KmcPhaseClock>(*trajectory_, res_->params.clock, model.actuation().control_period);
   if (res_->motion.auto_com_tra) auto_com_ = std::make_unique<KmcAutoComReference>(res_->motion, *trajectory_, origins);
+  if (res_->params.ball_kick_point) {
+    // The kick phase and the goal relative to the support sole (kick_engine.cc's kick target).
+    const bool file_left = res_->motion.KicksWithLeftFoot();
+    const int kick_tra = file_left ? kLFootTra : kRFootTra, sup_tra = file_left ? kRFootTra : kLFootTra;
+    int kick_phase = 0;
+    for (int k = 1; k < trajectory_->num_phases(); ++k) {
+      const auto ahead = [&](int p) {
+        return (trajectory_->segment(static_cast<KmcChannel>(kick_tra), p).p[3] -
+                trajectory_->segment(static_cast<KmcChannel>(sup_tra), p).p[3]).x();
+      };
+      if (ahead(k) > ahead(kick_phase)) kick_phase = k;
+    }
+    const KickEngineParams defaults;
+    const Side support = kick_leg_ == Side::kLeft ? Side::kRight : Side::kLeft;
+    const auto X = robot_model::ComputeLinkPoses(model, input.joint_angles);
+    const Eigen::Isometry3d X_TS = robot_model::FramePose(model, X, robot_model::GetLegGeometry(model, support).sole_frame);
+    const Eigen::Vector3d p_SBall =
+        X_TS.inverse() * Eigen::Vector3d(p_WBall_.x(), p_WBall_.y(), X_TS.translation().z() + defaults.ball_radius_m);
+    const double side = kick_leg_ == Side::kLeft ? 1.0 : -1.0;
+    Eigen::Vector3d goal_S(p_SBall.x() - defaults.foot_length_m - defaults.ball_radius_m,
+                           p_SBall.y() - side * defaults.toe_centre_y_m, defaults.ball_radius_m);
+    if (mirrored_) goal_S.y() = -goal_S.y();
+    const Eigen::Vector3d support_end = trajectory_->segment(static_cast<KmcChannel>(sup_tra), kick_phase).p[3];
+    trajectory_->SetEndPoint(static_cast<KmcChannel>(kick_tra), kick_phase, support_end + goal_S / kMm);
+  }
   if (res_->params.balance == KmcBalance::kPreview) {
     const KickEngineResources& e = *res_->engine;
     estimator_ = std::make_unique<ZmpEstimator>(model, e.estimator);

@@ -29,7 +29,8 @@
 //            the file's frame at the start and every command mirrored back (JointRequest::
 //            mirror; robot_model/mirror.h).
 //   done     after the last phase the last command is held.
-// Not played: the gyro balance B-Human adds with built-in gains (KickEngineData::
+// With ball_kick_point the kick phase's kick-foot end point is moved to the ball at the start
+// (a dynamic point, KmcTrajectory::SetEndPoint). Not played: the gyro balance B-Human adds with built-in gains (KickEngineData::
 // addGyroBalance), loops (a looping file is played once), dynamic points and the odometry
 // offsets (no walking here). Units inside: SI; the file's mm and ms are converted here.
 // KmcKickResources are immutable and shared; a KmcKick is one trial's controller.
@@ -59,6 +60,12 @@ struct KmcKickParams {
   KmcBalance balance = KmcBalance::kFilePid;
   KmcPhaseClock::Mode clock = KmcPhaseClock::Mode::kBHuman;
   double settle_duration_s = 0.5;
+  // false: the kick foot goes where the file says (no kick request with dynamic points);
+  // true: the end point of the kick phase (the phase whose kick-foot end is furthest forward
+  // of the support foot) is set from the perceived ball at the start, as a B-Human behaviour
+  // requests it with a dynamic point (addDynPoint; the goal as the kick engine's: ball.x -
+  // foot_length - ball radius, toe centre on the ball's y, sole at the ball radius).
+  bool ball_kick_point = false;
   bool operator==(const KmcKickParams&) const = default;
 };
 
@@ -138,7 +145,9 @@ Eigen::Vector2d KmcNominalBall(const KmcKickResources& resources, robot_model::S
 class KmcKick : public Controller {
  public:
   // `kick_leg`: the leg that kicks; the file is mirrored if it kicks with the other one.
-  KmcKick(std::shared_ptr<const KmcKickResources> resources, robot_model::Side kick_leg);
+  // `p_WBall`: the perceived ball (frame W, used with ball_kick_point).
+  KmcKick(std::shared_ptr<const KmcKickResources> resources, robot_model::Side kick_leg,
+          const Eigen::Vector2d& p_WBall = Eigen::Vector2d::Zero());
 
   Eigen::VectorXd Step(const ControllerInput& input) override;
   bool Done() const override { return state_ == State::kDone; }
@@ -154,6 +163,7 @@ class KmcKick : public Controller {
 
   std::shared_ptr<const KmcKickResources> res_;
   robot_model::Side kick_leg_;
+  Eigen::Vector2d p_WBall_;
   bool mirrored_ = false;
   State state_ = State::kStart;
   int settle_cycles_ = 0;

@@ -524,6 +524,19 @@ const CubicBezier& KmcTrajectory::segment(KmcChannel channel, int phase) const {
   return segments_[static_cast<int>(channel)].at(phase);
 }
 
+void KmcTrajectory::SetEndPoint(KmcChannel channel, int phase, const Eigen::Vector3d& point) {
+  std::vector<CubicBezier>& s = segments_[static_cast<int>(channel)];
+  CubicBezier& k = s.at(phase);
+  const Eigen::Vector3d diff = k.p[3] - point;
+  k.p[3] -= diff;
+  k.p[2] -= diff;
+  if (phase + 1 < static_cast<int>(s.size())) {
+    CubicBezier& next = s[phase + 1];
+    next.p[0] = k.p[3];
+    next.p[1] = k.p[3] + (next.duration_s / k.duration_s) * (k.p[3] - k.p[2]);
+  }
+}
+
 const Eigen::Vector3d& KmcTrajectory::end(KmcChannel channel) const {
   return segments_[static_cast<int>(channel)].back().p[3];
 }

@@ -129,6 +129,11 @@ class KmcTrajectory {
   // [0, duration_s()], the end belongs to the last phase.
   CurvePoint AtTime(KmcChannel channel, double t_s) const;
   const CubicBezier& segment(KmcChannel channel, int phase) const;
+  // A dynamic point (KickEngineData::addDynPoint, without its tangent rotation): phase `phase`
+  // of `channel` ends at `point`, its P2 moves by the same offset, and the next phase starts
+  // there with P1 = P3 + (d_{k+1} / d_k) (P3 - P2) (the release's factor here is the inverse
+  // of calcControlPoints'). File units.
+  void SetEndPoint(KmcChannel channel, int phase, const Eigen::Vector3d& point);
   const Eigen::Vector3d& end(KmcChannel channel) const;
 
  private:

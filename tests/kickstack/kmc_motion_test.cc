@@ -196,6 +196,25 @@ TEST(KmcRulesTest, NextLoopStartsWhereTheLastEnded) {
   EXPECT_LT((next.At(KmcChannel::kHead, 0, 0).position - Eigen::Vector3d(0.3, 0.4, 0)).norm(), 1e-15);
 }
 
+// Rule "dynamic point" (addDynPoint): the phase ends at the point, its P2 moves with it, the
+// next phase starts there with P1 = P3 + (d_{k+1} / d_k) (P3 - P2).
+TEST(KmcRulesTest, DynamicPointMovesTheEndAndKeepsTheTangent) {
+  const Eigen::Vector3d a2(10, 0, 0), a3(20, 10, 0), b2(30, 40, 5), b3(45, 40, 10);
+  const KmcMotion m = ParseKmc(SyntheticFile({{300, a2, a3}, {100, b2, b3}}), "s.kmc");
+  KmcTrajectory t(m, FileOrigins(m));
+  const auto ch = KmcChannel::kRightFootTra;
+  const double s = 1.0 + 0.1 * static_cast<int>(ch);
+  const Eigen::Vector3d d(25, 5, -3), diff = s * a3 - d;
+  t.SetEndPoint(ch, 0, d);
+  EXPECT_LT((t.At(ch, 0, 1).position - d).norm(), 1e-12);
+  EXPECT_LT((t.segment(ch, 0).p[2] - (s * a2 - diff)).norm(), 1e-12);
+  EXPECT_LT((t.At(ch, 1, 0).position - d).norm(), 1e-12);
+  EXPECT_LT((t.segment(ch, 1).p[1] - (d + (100.0 / 300.0) * (s * a3 - s * a2))).norm(), 1e-12);
+  EXPECT_LT((t.At(ch, 1, 1).position - s * b3).norm(), 1e-12);
+  // Other channels are untouched.
+  EXPECT_LT((t.At(KmcChannel::kLeftFootTra, 0, 1).position - a3).norm(), 1e-12);
+}
+
 TEST(KmcReaderTest, ContinuousTimeMatchesPhaseAndFraction) {
   const KmcMotion m = LoadKmc(kData + "every_feature.kmc");
   const KmcTrajectory t(m, FileOrigins(m));
