@@ -83,6 +83,7 @@ int RunSynthJoints(const SynthOptions& o) {
     engine::KickCondition c;
     c.name = std::string(o.kick) + "_" + o.leg;
     c.kick = engine::ParseKickType("--kick", o.kick);
+    engine::CheckKickFile(c, "option --kick");  // kmc: synth has no --kick-file
     c.leg = engine::ParseLeg("--leg", o.leg);
     c.effects = effects;
     c.effects_file = o.effects_file;

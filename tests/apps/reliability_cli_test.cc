@@ -56,7 +56,7 @@ TEST_F(ReliabilityCli, AbsurdOptionValuesAreRefused) {
 // keeps the error one line and prints nothing a terminal would act on.
 TEST_F(ReliabilityCli, OptionValuesAreEchoedEscapedOnOneLine) {
   ExpectInputError("kick --leg \"$(printf 'le\\nft\\033[2J')\"", {"--leg: expected left or right", "got 'le\\nft\\x1b[2J'"});
-  ExpectInputError("kick --kick \"$(printf 'dmp\\r')\"", {"--kick: expected keyframe or dmp", "got 'dmp\\r'"});
+  ExpectInputError("kick --kick \"$(printf 'dmp\\r')\"", {"--kick: expected keyframe, dmp or kmc", "got 'dmp\\r'"});
   ExpectInputError("sim --ball-start-m \"$(printf '1;\\n2')\"", {"--ball-start-m", "got '1;\\n2'"});
   ExpectInputError("kick --actuation \"$(printf 'dc\\tmotor')\"", {"--actuation", "'dc\\tmotor'"});
 }
