@@ -10,7 +10,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Escape(const std::string& s) {
+}  // namespace
+
+std::string HtmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
@@ -24,6 +26,8 @@ std::string Escape(const std::string& s) {
   return out;
 }
 
+namespace {
+
 // Inline Markdown: `code` first (its text is literal), then images, links and bold in the rest.
 std::string Inline(const std::string& text) {
   std::string out;
@@ -32,13 +36,13 @@ std::string Inline(const std::string& text) {
     if (text[i] == '`') {
       const size_t end = text.find('`', i + 1);
       if (end != std::string::npos) {
-        out += "<code>" + Escape(text.substr(i + 1, end - i - 1)) + "</code>";
+        out += "<code>" + HtmlEscape(text.substr(i + 1, end - i - 1)) + "</code>";
         i = end + 1;
         continue;
       }
     }
     const size_t next = std::min(text.find('`', i + 1), text.size());
-    std::string part = Escape(text.substr(i, next - i));
+    std::string part = HtmlEscape(text.substr(i, next - i));
     static const std::regex kImage(R"(!\[([^\]]*)\]\(([^)\s]+)\))");
     static const std::regex kLink(R"(\[([^\]]+)\]\(([^)\s]+)\))");
     static const std::regex kBold(R"(\*\*([^*]+)\*\*)");
@@ -105,7 +109,7 @@ std::string MarkdownToHtml(const std::string& markdown, const std::string& title
     }
   }
   std::ostringstream html;
-  html << "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << Escape(title)
+  html << "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << HtmlEscape(title)
        << "</title>\n<style>\n"
           "body { font: 14px/1.45 system-ui, sans-serif; max-width: 1250px; margin: 16px auto; padding: 0 12px; color: #222; }\n"
           "table { border-collapse: collapse; margin: 8px 0; font-size: 13px; }\n"
@@ -128,7 +132,7 @@ std::string MarkdownToHtml(const std::string& markdown, const std::string& title
     if (line.rfind("```", 0) == 0) {
       flush();
       html << "<pre>";
-      for (++i; i < lines.size() && lines[i].rfind("```", 0) != 0; ++i) html << Escape(lines[i]) << "\n";
+      for (++i; i < lines.size() && lines[i].rfind("```", 0) != 0; ++i) html << HtmlEscape(lines[i]) << "\n";
       html << "</pre>\n";
       ++i;
       continue;
@@ -188,7 +192,7 @@ std::string MarkdownToHtml(const std::string& markdown, const std::string& title
       static const std::regex kSrc(R"(\]\(([^)\s]+)\))");
       std::smatch m;
       const std::string anchor = std::regex_search(line, m, kSrc) ? m[1].str() : "img" + std::to_string(image_id);
-      html << "<div id=\"" << Escape(anchor) << "\">" << Inline(line) << "</div>\n";
+      html << "<div id=\"" << HtmlEscape(anchor) << "\">" << Inline(line) << "</div>\n";
       ++image_id;
       ++i;
       continue;
@@ -205,10 +209,10 @@ std::string OverviewHtml(const fs::path& results, const OverviewOptions& options
   const std::string md = OverviewMarkdown(results, options);
   const RowLinks links = [&](const std::string& condition, const std::string& figure) {
     if (figure.empty()) return std::string();
-    std::string out = " <span class=\"links\">[<a href=\"#" + Escape(figure) + "\">rest positions</a>";
+    std::string out = " <span class=\"links\">[<a href=\"#" + HtmlEscape(figure) + "\">rest positions</a>";
     const fs::path dir = fs::path(figure).parent_path();
     if (fs::exists(results / dir / "view.html")) {
-      out += ", <a href=\"" + Escape((dir / "view.html").string()) + "\">3-D view, trial 0</a>";
+      out += ", <a href=\"" + HtmlEscape((dir / "view.html").string()) + "\">3-D view, trial 0</a>";
     }
     std::vector<std::string> replayed;
     if (fs::is_directory(results / dir)) {
@@ -219,7 +223,7 @@ std::string OverviewHtml(const fs::path& results, const OverviewOptions& options
     }
     std::sort(replayed.begin(), replayed.end());
     for (const std::string& r : replayed) {
-      out += ", <a href=\"" + Escape((dir / r / "view.html").string()) + "\">" + Escape(r) + "</a>";
+      out += ", <a href=\"" + HtmlEscape((dir / r / "view.html").string()) + "\">" + HtmlEscape(r) + "</a>";
     }
     (void)condition;
     return out + "]</span>";

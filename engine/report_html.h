@@ -21,6 +21,9 @@ namespace kickbench::engine {
 using RowLinks = std::function<std::string(const std::string& condition, const std::string& rest_figure)>;
 std::string MarkdownToHtml(const std::string& markdown, const std::string& title, const RowLinks& row_links = {});
 
+// `s` with & < > " as HTML entities (text and attribute values).
+std::string HtmlEscape(const std::string& s);
+
 // REPORT.html for the results directory `results` (the Markdown of OverviewMarkdown).
 std::string OverviewHtml(const std::filesystem::path& results, const OverviewOptions& options);
 

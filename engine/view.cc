@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/files.h"
+#include "engine/report_html.h"
 #include "robot_model/kinematics.h"
 #include "stats/csv_table.h"
 
@@ -56,20 +57,6 @@ std::string ScriptSafe(std::string json) {
       ++i;
     } else {
       out += json[i];
-    }
-  }
-  return out;
-}
-
-std::string HtmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
     }
   }
   return out;
