@@ -71,6 +71,7 @@ int g_rank = 0;
 // Ends the whole job with one line on stderr: for faults no rank can recover from (a dead or
 // silent peer, a failed MPI call). What rank 0 had staged stays staged.
 [[noreturn]] void AbortJob(const std::string& message) {
+  signal(SIGTERM, SIG_DFL);  // this line says why; not rank 0's "the job was ended" after it
   const std::string who = g_rank == 0 ? "" : "MPI rank " + std::to_string(g_rank) + ": ";
   std::fprintf(stderr, "kickbench: %s%s\n", who.c_str(), message.c_str());
   std::fflush(stderr);

@@ -345,7 +345,9 @@ TEST_F(MpiCliTest, ASilentRankEndsTheJobAfterTheTimeout) {
   EXPECT_LT(seconds, 60.0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_NE(WEXITSTATUS(status), 0);
-  EXPECT_THAT(ReadAll(err), HasSubstr("kickbench: MPI rank 1 has sent nothing for 3 s")) << ReadAll(err);
+  const std::string said = ReadAll(err);
+  EXPECT_THAT(said, HasSubstr("kickbench: MPI rank 1 has sent nothing for 3 s")) << said;
+  EXPECT_EQ(std::count(said.begin(), said.end(), '\n'), 1) << said;  // why, once
   EXPECT_FALSE(fs::exists(out));
 }
 
