@@ -250,11 +250,6 @@ class Workflow {
     harness::ApplyEffects(Combine(plan_.model_effects, extra), "candidate overlay", model_, &w);
     return w;
   }
-  const KickCondition& Condition(const MeasuredDataset& d, const std::string& name) const {
-    return std::find_if(d.suite.conditions.begin(), d.suite.conditions.end(),
-                        [&](const SuiteCondition& c) { return c.condition.name == name; })
-        ->condition;
-  }
 
   // Simulation of one dataset under the model with `extra`; kicks with `kicks` per condition
   // from `seed`.
