@@ -4,7 +4,7 @@
 # libFuzzer's main with -fsanitize=fuzzer.
 set(KB_FUZZ_TARGETS
   suite robot_sidecar robot_urdf keyframe_kick pt2_parameters stats_csv step_responses
-  measured_kicks joint_log ball_track effects measured_plan gate_file demonstration cli)
+  measured_kicks joint_log ball_track effects measured_plan gate_file demonstration kmc cli)
 add_custom_target(fuzz_targets)
 foreach(name ${KB_FUZZ_TARGETS})
   add_executable(${name}_fuzz ${CMAKE_CURRENT_SOURCE_DIR}/${name}_fuzz.cc)

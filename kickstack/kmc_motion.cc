@@ -29,8 +29,9 @@ struct Node {
   enum class Kind { kLiteral, kRecord, kArray };
   Kind kind = Kind::kLiteral;
   std::string literal;  // kLiteral
-  std::vector<std::pair<std::string, Node>> entries;  // kRecord, in file order
-  std::vector<Node> items;                            // kArray
+  std::string key;           // an entry of a record: its key
+  std::vector<Node> entries;  // kRecord, in file order (a vector of pairs would hold an incomplete type)
+  std::vector<Node> items;    // kArray
   int line = 0;
 };
 
@@ -173,7 +174,8 @@ Node ParseRecordBody(Lexer& lex, int line, bool top, int depth) {
     if (!keys.insert(key.text).second) {
       lex.FailAt(key.line, "each key once in a record ('" + text::Echo(key.text) + "' again)", key);
     }
-    n.entries.emplace_back(key.text, std::move(value));
+    value.key = key.text;
+    n.entries.push_back(std::move(value));
   }
 }
 
@@ -277,13 +279,13 @@ class RecordReader {
     return n;
   }
   void RejectUnknown() const {
-    for (const auto& [key, value] : node_.entries) {
-      if (read_.count(key)) continue;
+    for (const Node& value : node_.entries) {
+      if (read_.count(value.key)) continue;
       std::string known;
-      for (const auto& [k, v] : node_.entries) {
-        if (read_.count(k)) known += (known.empty() ? "" : ", ") + k;
+      for (const Node& v : node_.entries) {
+        if (read_.count(v.key)) known += (known.empty() ? "" : ", ") + v.key;
       }
-      Fail(source_ + ":" + std::to_string(value.line) + ": key '" + Dotted(key) +
+      Fail(source_ + ":" + std::to_string(value.line) + ": key '" + Dotted(value.key) +
            "': expected a key of the format (one of " + known + "), got an unknown key");
     }
   }
@@ -292,8 +294,8 @@ class RecordReader {
 
  private:
   const Node* Find(const std::string& key) const {
-    for (const auto& [k, v] : node_.entries) {
-      if (k == key) return &v;
+    for (const Node& v : node_.entries) {
+      if (v.key == key) return &v;
     }
     return nullptr;
   }

@@ -14,7 +14,7 @@ shift 2 2>/dev/null || shift $#
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   targets=(suite robot_sidecar robot_urdf keyframe_kick pt2_parameters stats_csv step_responses
-           measured_kicks joint_log ball_track effects measured_plan gate_file demonstration cli)
+           measured_kicks joint_log ball_track effects measured_plan gate_file demonstration kmc cli)
 fi
 work="$build/fuzz-runs"
 
@@ -54,6 +54,7 @@ seeds() {
     gate_file)
       cp "$root"/experiments/gate/gate.toml "$d/"
       printf '[gate]\nsuite = "gate_suite.toml"\nstages = [3, 6]\nalpha = 0.1\n[margins]\ndistance_m = 0.1\n' > "$d/small.toml" ;;
+    kmc) cp "$root"/tests/data/kmc/*.kmc "$d/" ;;
     demonstration)
       { echo "t_s,x_m,y_m,z_m"; for i in $(seq 0 20); do awk "BEGIN{t=$i*0.02; print t \",\" 0.1*t \",\" 0.05 \",\" 0.02*sin(t*7)}"; done; } > "$d/demo.csv" ;;
     cli)
