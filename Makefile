@@ -53,14 +53,20 @@ bench: build
 
 # AddressSanitizer + UndefinedBehaviorSanitizer: a separate build in build-sanitize (the tests
 # and the binary, no benchmarks), then every test (docs/testing.md). Any report fails the run.
+# Open MPI's own leaks are suppressed (tests/sanitizers/lsan.supp); the MPI ranks use the slow
+# unwinder so that those leaks' stacks reach Open MPI's libraries, and the MPI tests run one at
+# a time (ranks slowed by the unwinder and a parallel test miss the MPI tests' deadlines).
 SANITIZE_FLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  KICKBENCH_MPI_RANK_ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0
 sanitize: deps
 	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" > build-sanitize.configure.log 2>&1 \
 	  || { cat build-sanitize.configure.log; exit 1; }
 	@cmake --build build-sanitize -j $(JOBS) --target all_tests
-	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir build-sanitize --output-on-failure -j $(JOBS)
+	@$(SANITIZE_ENV) ctest --test-dir build-sanitize --output-on-failure -j $(JOBS) -E '^MpiCliTest[.]'
+	@$(SANITIZE_ENV) ctest --test-dir build-sanitize --output-on-failure -j 1 -R '^MpiCliTest[.]'
 
 # ThreadSanitizer on the parallel trial runner: a 30-kick condition on 2 threads (build-tsan).
 tsan: deps

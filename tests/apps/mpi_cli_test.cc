@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 #include <thread>
@@ -61,10 +62,16 @@ class MpiCliTest : public testing::CliTest {
   }
 
   // mpirun's own options: quiet (its notes would add lines), any number of ranks on this
-  // machine's cores, no binding (a rank's threads may use every core).
+  // machine's cores, no binding (a rank's threads may use every core). Under `make sanitize`,
+  // KICKBENCH_MPI_RANK_ASAN_OPTIONS gives the ranks their own AddressSanitizer options (the slow
+  // unwinder, so that Open MPI's own leaks reach the suppression file: docs/testing.md).
   std::vector<std::string> Mpirun(int ranks) const {
-    return {KICKBENCH_MPIEXEC, "-q", "-np", std::to_string(ranks), "--oversubscribe", "--bind-to", "none",
-            testing::Binary()};
+    std::vector<std::string> m = {KICKBENCH_MPIEXEC, "-q", "-np", std::to_string(ranks), "--oversubscribe", "--bind-to", "none"};
+    if (const char* asan = std::getenv("KICKBENCH_MPI_RANK_ASAN_OPTIONS")) {
+      m.insert(m.end(), {"-x", std::string("ASAN_OPTIONS=") + asan});
+    }
+    m.push_back(testing::Binary());
+    return m;
   }
 
   RunResult RunMpi(int ranks, const std::string& args) {
@@ -327,7 +334,8 @@ TEST_F(MpiCliTest, AKilledRankEndsTheJobAndAnotherRankCountResumes) {
 
 TEST_F(MpiCliTest, ASilentRankEndsTheJobAfterTheTimeout) {
   const fs::path out = dir_ / "out";
-  ::setenv("KICKBENCH_MPI_TIMEOUT_S", "3", 1);
+  // 6 s: rank 0's keep-alive comes every 2 s, with room for a slow (sanitized) build.
+  ::setenv("KICKBENCH_MPI_TIMEOUT_S", "6", 1);
   const fs::path err = dir_ / "silent_stderr.txt";
   const pid_t mpirun = Spawn(2, {"run", suite_, "--mpi", "--threads", "1", "--out", out.string()}, err);
   ::unsetenv("KICKBENCH_MPI_TIMEOUT_S");
@@ -340,13 +348,13 @@ TEST_F(MpiCliTest, ASilentRankEndsTheJobAfterTheTimeout) {
   int status = 0;
   ::waitpid(mpirun, &status, 0);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped).count();
-  std::printf("the job ended %.2f s after rank 1 fell silent (timeout 3 s)\n", seconds);
+  std::printf("the job ended %.2f s after rank 1 fell silent (timeout 6 s)\n", seconds);
   ::kill(rank1, SIGKILL);  // if mpirun left it
   EXPECT_LT(seconds, 60.0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_NE(WEXITSTATUS(status), 0);
   const std::string said = ReadAll(err);
-  EXPECT_THAT(said, HasSubstr("kickbench: MPI rank 1 has sent nothing for 3 s")) << said;
+  EXPECT_THAT(said, HasSubstr("kickbench: MPI rank 1 has sent nothing for 6 s")) << said;
   EXPECT_EQ(std::count(said.begin(), said.end(), '\n'), 1) << said;  // why, once
   EXPECT_FALSE(fs::exists(out));
 }
