@@ -117,6 +117,18 @@ DiscrepancyPlan ParseDiscrepancyPlan(const std::string& text, const std::string&
     if (d.kind == DataKind::kKicks || d.kind == DataKind::kAggregates) {
       d.suite = LoadSuite(Resolve(base_dir, t.String("suite")));
       d.conditions = ReadConditions(t, d.suite);
+      // The workflow simulates every kick on the one robot it calibrates (the plan's).
+      if (d.suite.mirror_symmetric_robot) {
+        t.Fail("suite", "a suite on the robot as it is (the workflow calibrates that robot)",
+               text::Quote(d.suite.path) + " with mirror_symmetric_robot = true");
+      }
+      for (const SuiteCondition& sc : d.suite.conditions) {
+        if (!sc.condition.robot_sidecar.empty() &&
+            std::find(d.conditions.begin(), d.conditions.end(), sc.condition.name) != d.conditions.end()) {
+          t.Fail("conditions", "conditions on the plan's robot (the workflow calibrates that robot)",
+                 text::Quote(sc.condition.name) + " with a robot of its own");
+        }
+      }
     } else if (t.Has("suite") || t.Has("conditions")) {
       t.Fail(t.Has("suite") ? "suite" : "conditions", "no suite for a " + kind + " dataset");
     }

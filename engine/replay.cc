@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "engine/condition.h"
+#include "engine/runner.h"
 #include "engine/files.h"
 #include "harness/joint_drive.h"
 #include "harness/standing_sim.h"
@@ -179,7 +180,7 @@ KickReplay ReplayKicks(const robot_model::RobotModel& model, const Suite& suite,
   for (const MeasuredKick& k : kicks) {
     if (std::find(names.begin(), names.end(), k.condition) == names.end()) names.push_back(k.condition);
   }
-  const KickSetup setup(model);
+  const SuiteSetups setups(suite, model);  // the robots the suite asks for (mirror-symmetric, its own)
   for (const std::string& name : names) {
     const auto it = std::find_if(suite.conditions.begin(), suite.conditions.end(),
                                  [&](const SuiteCondition& c) { return c.condition.name == name; });
@@ -191,7 +192,7 @@ KickReplay ReplayKicks(const robot_model::RobotModel& model, const Suite& suite,
     KickReplayCondition rc;
     rc.condition = name;
     std::vector<double> measured_distance;
-    const Eigen::Vector2d nominal = setup.Spec(c, suite.seed, 0).p_WBall;
+    const Eigen::Vector2d nominal = setups.setup(c).Spec(c, suite.seed, 0).p_WBall;
     for (const MeasuredKick& k : kicks) {
       if (k.condition != name) continue;
       rc.measured_rest.push_back(k.p_Rest);
@@ -199,7 +200,7 @@ KickReplay ReplayKicks(const robot_model::RobotModel& model, const Suite& suite,
       rc.measured_falls += k.has_fell && k.fell;
     }
     rc.n = static_cast<int>(rc.measured_rest.size());
-    const std::vector<harness::TrialOutcome> sim = RunCondition(model, setup, c, rc.n, suite.seed, executor);
+    const std::vector<harness::TrialOutcome> sim = RunCondition(setups.model(c), setups.setup(c), c, rc.n, suite.seed, executor);
     std::vector<double> simulated_distance;
     for (const harness::TrialOutcome& o : sim) {
       rc.simulated_rest.push_back(o.p_WBallRest);

@@ -99,16 +99,23 @@ const KickSetup& SuiteSetups::setup(const KickCondition& c) const { return *setu
 
 namespace {
 
+// The trials of a suite's conditions on the robots the suite asks for (SuiteSetups: the
+// mirror-symmetric copy, a condition's own robot), optionally with extra effects after each
+// condition's own and another seed (replay kicks, synth kicks).
 class SuiteTrials : public TrialSource {
  public:
-  SuiteTrials(const Suite& suite, const robot_model::RobotModel& model, const std::string& robot_sidecar)
-      : suite_(suite), model_(model), robot_sidecar_(robot_sidecar) {}
-  std::string Fingerprint() const override { return SuiteManifest(suite_, robot_sidecar_).dump(); }
+  SuiteTrials(const Suite& suite, const robot_model::RobotModel& model, std::string fingerprint,
+              harness::EffectList extra, std::string extra_source, uint64_t seed)
+      : suite_(suite), model_(model), fingerprint_(std::move(fingerprint)), extra_(std::move(extra)),
+        extra_source_(std::move(extra_source)), seed_(seed) {}
+  std::string Fingerprint() const override { return fingerprint_; }
   void Prepare() override {
     setups_ = std::make_unique<SuiteSetups>(suite_, model_);
+    conditions_.clear();
     for (const SuiteCondition& sc : suite_.conditions) {
-      factories_[sc.condition.name] = {&sc.condition, setups_->setup(sc.condition).Factory(sc.condition)};
+      conditions_.push_back(WithExtraEffects(sc.condition, extra_, extra_source_));
     }
+    for (const KickCondition& c : conditions_) factories_[c.name] = {&c, setups_->setup(c).Factory(c)};
   }
   TrialRecipe Trial(const std::string& condition, int index) const override {
     const auto it = factories_.find(condition);
@@ -116,14 +123,18 @@ class SuiteTrials : public TrialSource {
       throw std::invalid_argument("suite " + suite_.path + ": expected a condition of the suite, got " + text::Quote(condition));
     }
     const KickCondition& c = *it->second.first;
-    return {&setups_->model(c), setups_->setup(c).Spec(c, suite_.seed, index), it->second.second};
+    return {&setups_->model(c), setups_->setup(c).Spec(c, seed_, index), it->second.second};
   }
 
  private:
   const Suite suite_;
   const robot_model::RobotModel model_;
-  const std::string robot_sidecar_;
+  const std::string fingerprint_;
+  const harness::EffectList extra_;
+  const std::string extra_source_;
+  const uint64_t seed_;
   std::unique_ptr<SuiteSetups> setups_;
+  std::vector<KickCondition> conditions_;  // the suite's, with the extra effects
   std::map<std::string, std::pair<const KickCondition*, harness::ControllerFactory>> factories_;
 };
 
@@ -131,7 +142,8 @@ class SuiteTrials : public TrialSource {
 
 std::unique_ptr<TrialSource> SuiteTrialSource(const Suite& suite, const robot_model::RobotModel& model,
                                               const std::string& robot_sidecar) {
-  return std::make_unique<SuiteTrials>(suite, model, robot_sidecar);
+  return std::make_unique<SuiteTrials>(suite, model, SuiteManifest(suite, robot_sidecar).dump(), harness::EffectList{}, "",
+                                       suite.seed);
 }
 
 std::unique_ptr<TrialSource> SuiteTrialSource(const Suite& suite, const robot_model::RobotModel& model,
@@ -140,12 +152,7 @@ std::unique_ptr<TrialSource> SuiteTrialSource(const Suite& suite, const robot_mo
   const nlohmann::json fingerprint = {{"manifest", SuiteManifest(suite, robot_sidecar)},
                                       {"extra_effects", EffectsJson(extra)},
                                       {"seed", seed}};
-  return ConditionTrialSource(model, fingerprint.dump(), [suite, extra, extra_source, seed](const std::string& name) {
-    for (const SuiteCondition& sc : suite.conditions) {
-      if (sc.condition.name == name) return NamedCondition{WithExtraEffects(sc.condition, extra, extra_source), seed};
-    }
-    throw std::invalid_argument("suite " + suite.path + ": expected a condition of the suite, got " + text::Quote(name));
-  });
+  return std::make_unique<SuiteTrials>(suite, model, fingerprint.dump(), extra, extra_source, seed);
 }
 
 fs::path DisplacedResultsPath(const fs::path& out) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/condition.h"
+#include "engine/runner.h"
 #include "harness/joint_drive.h"
 #include "harness/random.h"
 #include "harness/standing_sim.h"
@@ -134,14 +135,14 @@ BallTrack SynthBallTrack(const robot_model::RobotModel& model, const harness::Wo
 std::vector<MeasuredKick> SynthKicks(const robot_model::RobotModel& model, const Suite& suite,
                                      const harness::EffectList& extra, const std::string& extra_source, uint64_t seed,
                                      const Executor& executor, double tape_sd_m) {
-  const KickSetup setup(model);
+  const SuiteSetups setups(suite, model);  // the robots the suite asks for (mirror-symmetric, its own)
   harness::Rng rng(harness::DeriveSeed(seed, "synth_tape_measure"));
   std::vector<MeasuredKick> out;
   for (const SuiteCondition& sc : suite.conditions) {
     const KickCondition c = WithExtraEffects(sc.condition, extra, extra_source);
     // Trial seeds from `seed`, not the suite's: a replay through the suite draws other kicks,
     // as a real robot's are.
-    for (const harness::TrialOutcome& o : RunCondition(model, setup, c, suite.trials, seed, executor)) {
+    for (const harness::TrialOutcome& o : RunCondition(setups.model(c), setups.setup(c), c, suite.trials, seed, executor)) {
       MeasuredKick k;
       k.condition = c.name;
       const double rx = rng.Gaussian(0.0, tape_sd_m), ry = rng.Gaussian(0.0, tape_sd_m);

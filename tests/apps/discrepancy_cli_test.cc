@@ -34,6 +34,13 @@ TEST_F(DiscrepancyCli, BadPlansAreOneLineErrorsAndWriteNothing) {
   const std::string suite_for_log =
       Write("e.toml", "[[datasets]]\nkind = \"ball\"\nfile = \"t.csv\"\nsuite = \"s.toml\"\n");
   ExpectInputError("discrepancy " + suite_for_log + " --out " + out, {"e.toml", "suite", "no suite"});
+  // Kicks are simulated on the plan's robot: a suite on the mirror-symmetric copy is refused.
+  Write("kicks.csv", "condition,ball_rest_x_m,ball_rest_y_m\nleft,2.1,0.1\nleft,2.3,0.0\n");
+  Write("mirror.toml", "[suite]\nname = \"m\"\ntrials = 2\nseed = 1\nmirror_symmetric_robot = true\n"
+                       "[[conditions]]\nname = \"left\"\nkick = \"dmp\"\nleg = \"left\"\n");
+  const std::string mirror_suite =
+      Write("f.toml", "[[datasets]]\nkind = \"kicks\"\nfile = \"kicks.csv\"\nsuite = \"mirror.toml\"\n");
+  ExpectInputError("discrepancy " + mirror_suite + " --out " + out, {"f.toml", "suite", "mirror_symmetric_robot"});
   EXPECT_FALSE(fs::exists(out));
 }
 

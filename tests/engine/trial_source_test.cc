@@ -14,10 +14,14 @@
 
 #include <unistd.h>
 
+#include "engine/condition.h"
+#include "engine/executor.h"
 #include "engine/gate.h"
 #include "engine/runner.h"
 #include "engine/suite.h"
+#include "engine/synth.h"
 #include "engine/trial_replay.h"
+#include "robot_model/mirror.h"
 #include "robot_model/robot_model.h"
 #include "tests/robot_model/test_util.h"
 
@@ -59,6 +63,51 @@ TEST(SuiteTrialSource, RebuildsTheSpecsOfEveryCondition) {
     EXPECT_EQ(source->Fingerprint(), SuiteManifest(suite, sidecar).dump());
     EXPECT_THROW(source->Trial("no_such_condition", 0), std::invalid_argument);
   }
+}
+
+// `replay kicks` and `synth kicks` (extra effects, another seed) run a suite's conditions on
+// the robot the suite asks for: the mirror-symmetric copy of symmetry.toml, remotely (the
+// trial source) and locally (SynthKicks), where they once ran on the robot as loaded.
+TEST(SuiteTrialSource, WithExtraEffectsRunsOnTheSuitesMirrorSymmetricRobot) {
+  const std::string sidecar = robot_model::DefaultSidecarPath();
+  const robot_model::RobotModel model = robot_model::LoadRobotModel(sidecar);
+  const Suite suite = LoadSuite(KICKBENCH_SOURCE_DIR "/experiments/symmetry.toml");
+  ASSERT_TRUE(suite.mirror_symmetric_robot);
+  const SuiteSetups setups(suite, model);
+  const harness::EffectList extra = {{"rolling_deceleration", {0.5}, {}}};
+  const std::unique_ptr<TrialSource> source = SuiteTrialSource(suite, model, sidecar, extra, "test", 77);
+  source->Prepare();
+  for (const SuiteCondition& sc : suite.conditions) {
+    const KickCondition c = WithExtraEffects(sc.condition, extra, "test");
+    SCOPED_TRACE(c.name);
+    const TrialRecipe r = source->Trial(c.name, 1);
+    EXPECT_THAT(robot_model::MirrorAsymmetries(*r.model), ::testing::IsEmpty());
+    EXPECT_THAT(robot_model::MirrorAsymmetries(model), ::testing::Not(::testing::IsEmpty()));  // the NAO's sides differ
+    ExpectSameSpec(r.spec, setups.setup(c).Specs(c, 77, 2)[1]);
+  }
+}
+
+TEST(SynthKicks, RunsOnTheSuitesMirrorSymmetricRobot) {
+  const robot_model::RobotModel model = robot_model::LoadRobotModel(robot_model::DefaultSidecarPath());
+  const Suite suite = ParseSuite(R"([suite]
+name = "mirror_one"
+trials = 1
+seed = 5
+mirror_symmetric_robot = true
+[[conditions]]
+name = "dmp_left"
+kick = "dmp"
+leg = "left"
+)", "mirror_one.toml");
+  const ThreadExecutor executor(1);
+  const std::vector<MeasuredKick> kicks = SynthKicks(model, suite, {}, "", 9, executor, 0.0);
+  ASSERT_EQ(kicks.size(), 1u);
+  const SuiteSetups setups(suite, model);
+  const KickCondition& c = suite.conditions[0].condition;
+  const harness::TrialOutcome on_mirror = RunCondition(setups.model(c), setups.setup(c), c, 1, 9, executor)[0];
+  const harness::TrialOutcome on_loaded = RunCondition(model, KickSetup(model), c, 1, 9, executor)[0];
+  EXPECT_EQ(kicks[0].p_Rest, on_mirror.p_WBallRest);  // no tape noise: the outcome itself
+  EXPECT_NE(on_mirror.p_WBallRest, on_loaded.p_WBallRest);  // the two robots kick differently
 }
 
 // `replay trial --seed`: the seed of each trial (as the run's specs derive it) finds that
