@@ -6,7 +6,6 @@ add_library(kb_apps STATIC ${KB_APP_SOURCES})
 target_include_directories(kb_apps PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kb_apps PUBLIC kb_engine kb_engine_mpi kb_harness kb_kickstack kb_robot_model kb_stats
   kb_plotting CLI11::CLI11 nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus TBB::tbb)
-target_compile_definitions(kb_apps PRIVATE KICKBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 add_executable(kickbench ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
 target_link_libraries(kickbench PRIVATE kb_apps)
 # The binary lives at build/kickbench, the path the docs and checks use.

@@ -23,8 +23,7 @@ int RunCommandLine(int argc, char** argv, bool run_command) {
   // terminal escapes), the error stays one line on stderr.
   CLI::App app{"kickbench: Monte Carlo evaluation of NAO kick motions in Bullet"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", engine::CodeVersion() + " (" +
-                                        KICKBENCH_BUILD_TYPE + ")");
+  app.set_version_flag("--version", engine::CodeVersion() + " (" + engine::BuildType() + ")");
   CommandRegistry registry;
   RegisterRobotCommand(app, registry);
   RegisterSimCommand(app, registry);

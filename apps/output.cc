@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/files.h"
 #include "engine/mpi/mpi_executor.h"
 #include "text/echo.h"
 
@@ -30,12 +31,12 @@ namespace {
 bool build_warning_due = false;  // the command line runs one command per process
 }  // namespace
 
-void WarnIfNotRelease() { build_warning_due = std::string(KICKBENCH_BUILD_TYPE) != "Release"; }
+void WarnIfNotRelease() { build_warning_due = engine::BuildType() != "Release"; }
 
 std::string TakeBuildWarning() {
   if (!build_warning_due) return "";
   build_warning_due = false;
-  return std::string("kickbench: WARNING: this is a ") + KICKBENCH_BUILD_TYPE +
+  return "kickbench: WARNING: this is a " + engine::BuildType() +
          " build; timings and speed figures are not representative\n";
 }
 

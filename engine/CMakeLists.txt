@@ -5,9 +5,11 @@
 # discrepancy workflow's fits).
 kickbench_library(kb_engine PUBLIC kb_harness kb_stats kb_plotting nlohmann_json::nlohmann_json
   tomlplusplus::tomlplusplus PRIVATE NLopt::nlopt)
-# Only the context block carries the version, so a new commit rebuilds one file.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/files.cc PROPERTIES COMPILE_DEFINITIONS
-  "KICKBENCH_VERSION=\"${KICKBENCH_GIT_VERSION}\";KICKBENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
+# The version and build type live in one generated file (written only when they change), so a
+# new commit recompiles that file alone: a per-file definition would change the target's flags
+# and rebuild every object of kb_engine.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.cc.in ${CMAKE_CURRENT_BINARY_DIR}/version.cc @ONLY)
+target_sources(kb_engine PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
 # The MPI executor, a library of its own (engine/mpi/CMakeLists.txt).
 add_subdirectory(mpi)
 # The 3-D view's page (engine/view.h): HTML, CSS and script in one file, compiled in as a string

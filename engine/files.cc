@@ -59,9 +59,6 @@ std::string ContentHash(std::string_view bytes) {
   return buffer;
 }
 
-std::string CodeVersion() { return KICKBENCH_VERSION; }
-std::string BuildType() { return KICKBENCH_BUILD_TYPE; }
-
 namespace {
 std::atomic<int> g_mpi_ranks{0};
 }  // namespace
@@ -74,8 +71,8 @@ nlohmann::json ContextBlock(int threads, uint64_t seed) {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   char date[32];
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  nlohmann::json context = {{"code_version", KICKBENCH_VERSION},
-                             {"build_type", KICKBENCH_BUILD_TYPE},
+  nlohmann::json context = {{"code_version", CodeVersion()},
+                             {"build_type", BuildType()},
                              {"host", host},
                              {"threads", threads},
                              {"seed", seed},
