@@ -221,7 +221,15 @@ Moments MomentsOf(const std::vector<double>& v) {
 struct ChannelNull {
   stats::ScaledChiSquare ss_std, lb;  // standardised sum of squares, Ljung-Box Q
   Moments ss_raw;                     // physical sum of squares
+  std::vector<double> ss_std_samples, lb_samples;  // ball tracks: the replays' statistics, sorted
 };
+
+// The rank p-value of `x` among null samples (sorted): (1 + #{s >= x}) / (n + 1), valid at
+// any n when the samples and the measurement are exchangeable under the null.
+double RankUpperTail(const std::vector<double>& sorted, double x) {
+  const auto at_least = sorted.end() - std::lower_bound(sorted.begin(), sorted.end(), x);
+  return (1.0 + static_cast<double>(at_least)) / (1.0 + static_cast<double>(sorted.size()));
+}
 
 struct DatasetNull {
   std::vector<std::string> channels;
@@ -403,7 +411,7 @@ DatasetNull Workflow::BuildNull(size_t di, const harness::EffectList& extra) {
     }
   }
   const int channels = static_cast<int>(n.channels.size());
-  const int samples = s_.null_samples;
+  const int samples = d.kind == DataKind::kJoints ? s_.null_samples : s_.ball_null_samples;
   std::vector<Eigen::MatrixXd> residuals(samples);
   tbb::parallel_for(0, samples, [&](int b) {
     const uint64_t seed = harness::DeriveSeed(s_.seed, 0x6e756c6cULL + 7919ULL * di + static_cast<uint64_t>(b));
@@ -429,8 +437,15 @@ DatasetNull Workflow::BuildNull(size_t di, const harness::EffectList& extra) {
       lb.push_back(stats::LjungBox(e.col(c), lags).q);
     }
     const Moments m_std = MomentsOf(ss_std), m_lb = MomentsOf(lb);
-    n.channel.push_back({stats::ScaledChiSquare::FromMoments(m_std.mean, m_std.var),
-                         stats::ScaledChiSquare::FromMoments(m_lb.mean, m_lb.var), MomentsOf(ss_raw)});
+    ChannelNull cn{stats::ScaledChiSquare::FromMoments(m_std.mean, m_std.var),
+                   stats::ScaledChiSquare::FromMoments(m_lb.mean, m_lb.var), MomentsOf(ss_raw), {}, {}};
+    if (d.kind == DataKind::kBall) {
+      std::sort(ss_std.begin(), ss_std.end());
+      std::sort(lb.begin(), lb.end());
+      cn.ss_std_samples = std::move(ss_std);
+      cn.lb_samples = std::move(lb);
+    }
+    n.channel.push_back(std::move(cn));
   }
   return n;
 }
@@ -465,17 +480,19 @@ std::vector<ObservableTest> Workflow::Tests(const std::vector<size_t>& datasets,
         ObservableTest ss;
         ss.dataset = d.name;
         ss.observable = n.channels[k] + (joints ? " residual" : " residual");
-        ss.test = "sum of squares vs bootstrap null";
+        // joints: against the scaled chi^2 of the replays; ball: the rank among them.
+        ss.test = joints ? "sum of squares vs bootstrap null" : "sum of squares, rank among bootstrap replays";
         ss.unit = joints ? "deg rms" : "m rms";
         ss.gap = std::sqrt(std::max(0.0, e.squaredNorm() - cn.ss_raw.mean) / rows) * scale;
         ss.gap_sd = std::sqrt(std::sqrt(cn.ss_raw.var) / rows) * scale;
         ss.statistic = e.cwiseQuotient(n.sigma.col(static_cast<Eigen::Index>(k))).squaredNorm();
-        ss.p = cn.ss_std.UpperTail(ss.statistic);
+        ss.p = joints ? cn.ss_std.UpperTail(ss.statistic) : RankUpperTail(cn.ss_std_samples, ss.statistic);
         out.push_back(ss);
         ObservableTest lb = ss;
-        lb.test = "Ljung-Box Q(" + std::to_string(joints ? kJointLags : kBallLags) + ") vs bootstrap null";
+        lb.test = "Ljung-Box Q(" + std::to_string(joints ? kJointLags : kBallLags) +
+                  (joints ? ") vs bootstrap null" : "), rank among bootstrap replays");
         lb.statistic = stats::LjungBox(e, joints ? kJointLags : kBallLags).q;
-        lb.p = cn.lb.UpperTail(lb.statistic);
+        lb.p = joints ? cn.lb.UpperTail(lb.statistic) : RankUpperTail(cn.lb_samples, lb.statistic);
         lb.gap_sd = 0.0;
         lb.mde = 0.0;
         out.push_back(lb);
@@ -892,7 +909,8 @@ void Workflow::Run() {
   for (size_t di = 0; di < plan_.datasets.size(); ++di) {
     const MeasuredDataset& d = plan_.datasets[di];
     if (d.kind == DataKind::kJoints || d.kind == DataKind::kBall) {
-      Say("find: null samples of " + d.name + " (" + std::to_string(s_.null_samples) + " replays)");
+      Say("find: null samples of " + d.name + " (" +
+          std::to_string(d.kind == DataKind::kJoints ? s_.null_samples : s_.ball_null_samples) + " replays)");
       null_[di] = BuildNull(di, {});
     } else if (d.kind == DataKind::kKicks) {
       for (const std::string& c : d.conditions) kick_cov_[di].push_back(CovarianceOf(MeasuredRest(d, c)));

@@ -72,7 +72,11 @@ struct MeasuredDataset {
 struct DiscrepancySettings {
   double alpha = 0.05;          // family-wise, over every test of the fitting (or held-out) data
   uint64_t seed = 1001;         // the simulation's: its kicks and its null samples
-  int null_samples = 40;        // bootstrap replays per joint log and ball track
+  int null_samples = 40;        // bootstrap replays per joint log (a scaled chi^2 matched to them)
+  // Bootstrap replays per ball track: its tests' p-values are ranks among them (a track's
+  // refitted launch gives its statistics a heavier tail than a scaled chi^2), so the smallest
+  // is 1 / (n + 1), which must lie below the Holm family's first level alpha / tests.
+  int ball_null_samples = 399;
   int fit_kicks = 8;            // simulated kicks per condition inside fits (common random numbers)
   int check_kicks = 30;         // per condition for Find and Show
   int refine = 3;               // kick data: candidates fitted after the linear screen

@@ -1,7 +1,7 @@
 // MEASURED.toml, the discrepancy workflow's plan (docs/discrepancy.md):
 //   [workflow]                       optional; every key optional
 //   effects = "our_robot.toml"       the current model's overlay
-//   alpha = 0.05   seed = 1001   null_samples = 40   fit_kicks = 8   check_kicks = 30
+//   alpha = 0.05   seed = 1001   null_samples = 40   ball_null_samples = 399   fit_kicks = 8   check_kicks = 30
 //   refine = 3     ambiguity_aic = 6.0   candidates = ["backlash", ...]
 //   ball_noise_sd_m = 0.01   ball_noise_per_m = 0.02   ball_fit_samples = 10
 //   [[datasets]]
@@ -33,11 +33,12 @@ std::string Resolve(const std::string& base_dir, const std::string& file) {
 }
 
 void ReadSettings(const TomlTableReader& w, DiscrepancySettings* s) {
-  w.RejectUnknown({"effects", "alpha", "seed", "null_samples", "fit_kicks", "check_kicks", "refine", "ambiguity_aic",
-                   "candidates", "ball_noise_sd_m", "ball_noise_per_m", "ball_fit_samples"});
+  w.RejectUnknown({"effects", "alpha", "seed", "null_samples", "ball_null_samples", "fit_kicks", "check_kicks", "refine",
+                   "ambiguity_aic", "candidates", "ball_noise_sd_m", "ball_noise_per_m", "ball_fit_samples"});
   if (w.Has("alpha")) s->alpha = w.NumberInRange("alpha", 1e-6, 0.5);
   if (w.Has("seed")) s->seed = static_cast<uint64_t>(w.Integer("seed", 0, INT64_MAX));
   if (w.Has("null_samples")) s->null_samples = static_cast<int>(w.Integer("null_samples", 5, 10000));
+  if (w.Has("ball_null_samples")) s->ball_null_samples = static_cast<int>(w.Integer("ball_null_samples", 19, 100000));
   if (w.Has("fit_kicks")) s->fit_kicks = static_cast<int>(w.Integer("fit_kicks", 2, 1000));
   if (w.Has("check_kicks")) s->check_kicks = static_cast<int>(w.Integer("check_kicks", 3, 10000));
   if (w.Has("refine")) s->refine = static_cast<int>(w.Integer("refine", 1, 100));

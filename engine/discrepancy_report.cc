@@ -161,7 +161,7 @@ nlohmann::json DiscrepancyJson(const DiscrepancyPlan& plan, const DiscrepancyRes
   }
   return {{"plan", plan.path},
           {"model_effects", plan.model_effects_file},
-          {"settings", {{"alpha", plan.settings.alpha}, {"seed", plan.settings.seed}, {"null_samples", plan.settings.null_samples},
+          {"settings", {{"alpha", plan.settings.alpha}, {"seed", plan.settings.seed}, {"null_samples", plan.settings.null_samples}, {"ball_null_samples", plan.settings.ball_null_samples},
                         {"fit_kicks", plan.settings.fit_kicks}, {"check_kicks", plan.settings.check_kicks},
                         {"refine", plan.settings.refine}, {"ambiguity_aic", plan.settings.ambiguity_aic}}},
           {"datasets", datasets},
