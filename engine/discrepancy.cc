@@ -224,6 +224,11 @@ struct ChannelNull {
   std::vector<double> ss_std_samples, lb_samples;  // ball tracks: the replays' statistics, sorted
 };
 
+// Bootstrap replays of a dataset's null: a joint log's or a ball track's.
+int NullSamples(const DiscrepancySettings& s, DataKind kind) {
+  return kind == DataKind::kJoints ? s.null_samples : s.ball_null_samples;
+}
+
 // The rank p-value of `x` among null samples (sorted): (1 + #{s >= x}) / (n + 1), valid at
 // any n when the samples and the measurement are exchangeable under the null.
 double RankUpperTail(const std::vector<double>& sorted, double x) {
@@ -411,7 +416,7 @@ DatasetNull Workflow::BuildNull(size_t di, const harness::EffectList& extra) {
     }
   }
   const int channels = static_cast<int>(n.channels.size());
-  const int samples = d.kind == DataKind::kJoints ? s_.null_samples : s_.ball_null_samples;
+  const int samples = NullSamples(s_, d.kind);
   std::vector<Eigen::MatrixXd> residuals(samples);
   tbb::parallel_for(0, samples, [&](int b) {
     const uint64_t seed = harness::DeriveSeed(s_.seed, 0x6e756c6cULL + 7919ULL * di + static_cast<uint64_t>(b));
@@ -909,8 +914,7 @@ void Workflow::Run() {
   for (size_t di = 0; di < plan_.datasets.size(); ++di) {
     const MeasuredDataset& d = plan_.datasets[di];
     if (d.kind == DataKind::kJoints || d.kind == DataKind::kBall) {
-      Say("find: null samples of " + d.name + " (" +
-          std::to_string(d.kind == DataKind::kJoints ? s_.null_samples : s_.ball_null_samples) + " replays)");
+      Say("find: null samples of " + d.name + " (" + std::to_string(NullSamples(s_, d.kind)) + " replays)");
       null_[di] = BuildNull(di, {});
     } else if (d.kind == DataKind::kKicks) {
       for (const std::string& c : d.conditions) kick_cov_[di].push_back(CovarianceOf(MeasuredRest(d, c)));
